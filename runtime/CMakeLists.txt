@@ -1,0 +1,33 @@
+# The OCE runtime: one library, public headers under include/oce/, folders named
+# after the thesis's refinement layers (see README.md).
+
+configure_file(src/Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/oce/Version.h
+               @ONLY)
+
+add_library(oce_runtime
+  src/core/Object.cpp
+  src/core/StateArchive.cpp
+  src/numerical/Libraries.cpp
+)
+add_library(OCE::runtime ALIAS oce_runtime)
+set_target_properties(oce_runtime PROPERTIES EXPORT_NAME runtime
+                                             OUTPUT_NAME oce)
+target_compile_features(oce_runtime PUBLIC cxx_std_17)
+target_include_directories(oce_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(oce_runtime PUBLIC
+  Eigen3::Eigen
+  Ceres::ceres
+  SUNDIALS::generic_shared SUNDIALS::cvode_shared SUNDIALS::arkode_shared
+  SUNDIALS::kinsol_shared
+  SUNDIALS::nvecserial_shared)
+target_compile_options(oce_runtime PRIVATE -Wall -Wextra)
+
+install(TARGETS oce_runtime EXPORT OCETargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/oce ${CMAKE_CURRENT_BINARY_DIR}/include/oce
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")

@@ -1,0 +1,30 @@
+//===- oce/core/Error.h - Errors the runtime reports ------------*- C++ -*-===//
+//
+// Every failure the runtime detects is thrown as an oce::Error (or a class
+// derived from it) whose message says what went wrong and where.
+//
+//===----------------------------------------------------------------------===//
+#ifndef OCE_CORE_ERROR_H
+#define OCE_CORE_ERROR_H
+
+#include <stdexcept>
+#include <string>
+
+namespace oce {
+
+/// The base of every exception the OCE runtime throws.
+class Error : public std::runtime_error {
+public:
+  explicit Error(const std::string &What) : std::runtime_error(What) {}
+};
+
+/// A save/restore mismatch: restoring from an archive that does not hold
+/// what the object expects at that position.
+class StateError : public Error {
+public:
+  using Error::Error;
+};
+
+} // namespace oce
+
+#endif // OCE_CORE_ERROR_H

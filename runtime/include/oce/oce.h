@@ -1,0 +1,16 @@
+//===- oce/oce.h - The whole OCE runtime ------------------------*- C++ -*-===//
+//
+// One include for programs that want everything. Headers are grouped by the
+// thesis's refinement layers (chapter 4); see runtime/README.md.
+//
+//===----------------------------------------------------------------------===//
+#ifndef OCE_OCE_H
+#define OCE_OCE_H
+
+#include "oce/Version.h"
+#include "oce/core/Error.h"
+#include "oce/core/Object.h"
+#include "oce/core/StateArchive.h"
+#include "oce/numerical/Libraries.h"
+
+#endif // OCE_OCE_H

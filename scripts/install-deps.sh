@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs, from Debian's packages, whatever OCE needs that this machine lacks.
+# Idempotent: it asks dpkg first and installs only the missing packages, and it
+# prints every command it runs. It needs root (or sudo) only when something is
+# missing.
+set -euo pipefail
+
+packages=(
+  # build tools
+  cmake ninja-build g++ make ccache python3
+  # ocepp: Clang/LLVM 16 LibTooling, lit and FileCheck, clang++-16 for comparisons
+  clang-16 libclang-16-dev libclang-cpp16-dev llvm-16-dev llvm-16-tools
+  # runtime numerics
+  libeigen3-dev libsundials-dev libceres-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev hyperfine util-linux
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed; nothing to do."
+  exit 0
+fi
+
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    sudo=(sudo)
+  else
+    echo "install-deps: missing packages: ${missing[*]}" >&2
+    echo "install-deps: run this script as root, or install them with apt-get." >&2
+    exit 1
+  fi
+fi
+
+run() {
+  echo "+ $*"
+  "$@"
+}
+
+echo "install-deps: missing packages: ${missing[*]}"
+run "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+run "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y \
+  --no-install-recommends "${missing[@]}"
+echo "install-deps: done."
