@@ -1,0 +1,50 @@
+//===- ClangParser.h - Stage 2: Clang parses the lowered text ---*- C++ -*-===//
+//
+// Stage 2 runs Clang 16 (LibTooling) over the lowered text as a virtual file
+// named as the .oce, so that quoted includes resolve next to the .oce and
+// Clang's messages name it. Clang's diagnostics go through the location
+// mapper into the run's sink. When the AST is complete, stage 3 (the
+// analyses) runs over it.
+//
+//===----------------------------------------------------------------------===//
+#ifndef OCEPP_FRONTEND_CLANGPARSER_H
+#define OCEPP_FRONTEND_CLANGPARSER_H
+
+#include "llvm/ADT/ArrayRef.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ocepp {
+
+class Analysis;
+class DiagnosticSink;
+class SourceFile;
+struct PrepassResult;
+
+struct ParseOptions {
+  std::string Standard = "c++17";    ///< for -std=
+  std::vector<std::string> Includes; ///< -I directories
+  std::vector<std::string>
+      Macros; ///< -D NAME[=VALUE] and -U NAME (as "-UNAME")
+  std::vector<std::string> ClangArgs; ///< after '--', passed unchanged
+  std::string ResourceDir;            ///< Clang's resource dir
+  std::string DepFile;                ///< make-style dependency file, or ""
+  std::string DepTarget;              ///< its target (the output file)
+};
+
+/// The arguments ocepp gives Clang's driver for \p MainFile.
+std::vector<std::string> clangCommandLine(const ParseOptions &Opts,
+                                          const std::string &MainFile);
+
+/// Parses \p Prepass's lowered text and runs \p Analyses on the AST. Returns
+/// false if Clang could not run at all (its reason is reported).
+bool parseAndAnalyze(const SourceFile &Original, const PrepassResult &Prepass,
+                     const ParseOptions &Opts,
+                     llvm::ArrayRef<std::unique_ptr<Analysis>> Analyses,
+                     DiagnosticSink &Diags);
+
+} // namespace ocepp
+
+#endif // OCEPP_FRONTEND_CLANGPARSER_H

@@ -1,0 +1,23 @@
+//===- Analysis.cpp - Stage 3: analyses over Clang's AST ------------------===//
+
+#include "ocepp/Analysis/Analysis.h"
+#include "ocepp/Frontend/LocationMapper.h"
+
+#include "clang/AST/ASTContext.h"
+
+namespace ocepp {
+
+Analysis::~Analysis() = default;
+
+void AnalysisContext::report(DiagID ID, clang::SourceLocation Loc,
+                             llvm::ArrayRef<std::string> Args) {
+  Diagnostic D;
+  D.Severity = DiagnosticSink::levelOf(ID);
+  D.Message = DiagnosticSink::format(ID, Args);
+  Locations.fill(D, Loc, AST.getSourceManager());
+  Diags.report(std::move(D));
+}
+
+std::vector<std::unique_ptr<Analysis>> createDefaultAnalyses() { return {}; }
+
+} // namespace ocepp

@@ -1,0 +1,180 @@
+//===- Driver.cpp - ocepp from command line to exit status ----------------===//
+//
+// load -> stage 1 (pre-pass) -> stage 2 (Clang) -> stage 3 (analyses)
+//      -> stage 4 (emission), or -verify instead of printing diagnostics.
+// Output is written only when no error was reported, and atomically, so a
+// failed run never leaves a C++ file behind.
+//
+//===----------------------------------------------------------------------===//
+
+#include "ocepp/Driver/Driver.h"
+#include "ocepp/Analysis/Analysis.h"
+#include "ocepp/Basic/Diagnostics.h"
+#include "ocepp/Basic/SourceFile.h"
+#include "ocepp/Basic/Version.h"
+#include "ocepp/Driver/Options.h"
+#include "ocepp/Emit/Emitter.h"
+#include "ocepp/Frontend/ClangParser.h"
+#include "ocepp/Prepass/Prepass.h"
+#include "ocepp/Verify/Verifier.h"
+
+#include "llvm/Support/Error.h"
+#include "llvm/Support/FileSystem.h"
+#include "llvm/Support/MemoryBuffer.h"
+#include "llvm/Support/Path.h"
+#include "llvm/Support/Process.h"
+
+#include <optional>
+
+namespace ocepp {
+
+namespace {
+
+std::optional<SourceFile> loadInput(const std::string &Path,
+                                    DiagnosticSink &Diags) {
+  llvm::sys::fs::file_status Status;
+  if (std::error_code EC = llvm::sys::fs::status(Path, Status)) {
+    Diags.report(DiagID::err_cannot_open_input, nullptr, 0,
+                 {Path, EC.message()});
+    return std::nullopt;
+  }
+  if (llvm::sys::fs::is_directory(Status)) {
+    Diags.report(DiagID::err_input_is_directory, nullptr, 0, {Path});
+    return std::nullopt;
+  }
+  auto Buffer = llvm::MemoryBuffer::getFile(Path, /*IsText=*/false,
+                                            /*RequiresNullTerminator=*/false);
+  if (!Buffer) {
+    Diags.report(DiagID::err_cannot_open_input, nullptr, 0,
+                 {Path, Buffer.getError().message()});
+    return std::nullopt;
+  }
+  return SourceFile(Path, (*Buffer)->getBuffer().str());
+}
+
+std::string defaultOutput(const std::string &Input) {
+  llvm::SmallString<256> Out(llvm::sys::path::filename(Input));
+  llvm::sys::path::replace_extension(Out, ".cpp");
+  return Out.str().str();
+}
+
+bool sameFile(const std::string &A, const std::string &B) {
+  bool Equal = false;
+  return A != "-" && !llvm::sys::fs::equivalent(A, B, Equal) && Equal;
+}
+
+std::string resourceDir(const Options &Opts) {
+  if (!Opts.ResourceDir.empty())
+    return Opts.ResourceDir;
+  if (auto Env = llvm::sys::Process::GetEnv("OCEPP_RESOURCE_DIR"))
+    if (!Env->empty())
+      return *Env;
+  return OCEPP_DEFAULT_RESOURCE_DIR;
+}
+
+bool writeOutput(const std::string &Path, const std::string &Text,
+                 DiagnosticSink &Diags) {
+  llvm::Error E = llvm::writeToOutput(Path, [&](llvm::raw_ostream &OS) {
+    OS << Text;
+    return llvm::Error::success();
+  });
+  if (!E)
+    return true;
+  Diags.report(DiagID::err_cannot_write_output, nullptr, 0,
+               {Path, llvm::toString(std::move(E))});
+  return false;
+}
+
+void printVersion(llvm::raw_ostream &OS) {
+  OS << "ocepp " OCEPP_VERSION_STRING " (OCE)\n"
+     << "  Clang " OCEPP_CLANG_VERSION_STRING " LibTooling\n"
+     << "  default resource dir: " OCEPP_DEFAULT_RESOURCE_DIR "\n";
+}
+
+} // namespace
+
+int runDriver(llvm::ArrayRef<const char *> Args, llvm::raw_ostream &Err) {
+  DiagnosticSink Diags(Err);
+  Options Opts;
+  if (!parseOptions(Args, Opts, Diags))
+    return 1;
+  if (Opts.Help) {
+    printHelp(llvm::outs());
+    return 0;
+  }
+  if (Opts.Version) {
+    printVersion(llvm::outs());
+    return 0;
+  }
+  if (Opts.Inputs.empty()) {
+    Diags.report(DiagID::err_no_input, nullptr, 0);
+    return 1;
+  }
+  if (Opts.Inputs.size() > 1) {
+    Diags.report(DiagID::err_too_many_inputs, nullptr, 0,
+                 {Opts.Inputs[0], Opts.Inputs[1]});
+    return 1;
+  }
+
+  ParseOptions Parse;
+  Parse.Standard = Opts.Standard;
+  Parse.Includes = Opts.Includes;
+  Parse.Macros = Opts.Macros;
+  Parse.ClangArgs = Opts.ClangArgs;
+  Parse.ResourceDir = resourceDir(Opts);
+  if (!Opts.PrepassOnly &&
+      !llvm::sys::fs::exists(Parse.ResourceDir + "/include/stddef.h")) {
+    Err << "ocepp: error: Clang's resource directory '" << Parse.ResourceDir
+        << "' has no include/stddef.h; pass --resource-dir=<dir> or set "
+           "OCEPP_RESOURCE_DIR to Clang 16's (clang-16 -print-resource-dir)\n";
+    return 1;
+  }
+
+  std::optional<SourceFile> Input = loadInput(Opts.Inputs[0], Diags);
+  if (!Input)
+    return 1;
+  std::string OutPath =
+      Opts.Output.empty() ? defaultOutput(Input->name()) : Opts.Output;
+  if (sameFile(OutPath, Input->name())) {
+    Diags.report(DiagID::err_output_is_input, nullptr, 0, {OutPath});
+    return 1;
+  }
+  if (!Opts.DepFile.empty()) {
+    Parse.DepFile = Opts.DepFile;
+    Parse.DepTarget = OutPath;
+  }
+
+  // -verify keeps the run's diagnostics and reports only mismatches.
+  DiagnosticSink Report(Err);
+  Diags.setBuffering(Opts.Verify);
+
+  PrepassResult Prepass = runPrepass(*Input, Diags, createDefaultLowerings());
+  if (Prepass.Success && !Opts.PrepassOnly) {
+    auto Analyses = createDefaultAnalyses();
+    if (!parseAndAnalyze(*Input, Prepass, Parse, Analyses, Diags))
+      Err << "ocepp: error: Clang could not run on '" << Input->name() << "'\n";
+  }
+
+  bool Ok = !Diags.hasErrors();
+  if (Opts.Verify) {
+    VerifyDirectives Directives =
+        parseVerifyDirectives(*Input, Prepass.Tokens, Report);
+    Ok = verifyDiagnostics(Directives, Diags.diagnostics(), Report) &&
+         !Report.hasErrors();
+  }
+
+  if (!Diags.hasErrors()) {
+    std::string Text = Opts.PrepassOnly ? Prepass.Lowered.Text
+                                        : emitCpp(*Input, Prepass.Lowered,
+                                                  {Opts.LineDirectives});
+    if (!writeOutput(OutPath, Text, Opts.Verify ? Report : Diags))
+      Ok = false;
+  } else if (!Opts.DepFile.empty()) {
+    llvm::sys::fs::remove(Opts.DepFile); // no dependencies of nothing
+  }
+
+  (Opts.Verify ? Report : Diags).printSummary();
+  return Ok ? 0 : 1;
+}
+
+} // namespace ocepp

@@ -1,0 +1,73 @@
+//===- LocationMapper.cpp - Clang locations to .oce locations -------------===//
+
+#include "ocepp/Frontend/LocationMapper.h"
+#include "ocepp/Basic/SourceFile.h"
+#include "ocepp/Prepass/SourceMap.h"
+
+#include "clang/Basic/SourceManager.h"
+
+namespace ocepp {
+
+bool LocationMapper::isMainFile(clang::FileID FID,
+                                const clang::SourceManager &SM) const {
+  return FID.isValid() && FID == SM.getMainFileID();
+}
+
+Location LocationMapper::locate(clang::SourceLocation Loc,
+                                const clang::SourceManager &SM) const {
+  Location L;
+  if (Loc.isInvalid())
+    return L;
+  clang::SourceLocation FileLoc = SM.getFileLoc(Loc);
+  clang::FileID FID = SM.getFileID(FileLoc);
+  if (isMainFile(FID, SM)) {
+    unsigned Offset = Map.toOriginal(SM.getFileOffset(FileLoc));
+    L.File = Original.name();
+    L.Line = Original.lineOf(Offset);
+    L.Column = Original.columnOf(Offset);
+    return L;
+  }
+  clang::PresumedLoc P = SM.getPresumedLoc(FileLoc);
+  if (P.isInvalid())
+    return L;
+  L.File = P.getFilename();
+  L.Line = P.getLine();
+  L.Column = P.getColumn();
+  return L;
+}
+
+void LocationMapper::fill(Diagnostic &D, clang::SourceLocation Loc,
+                          const clang::SourceManager &SM) const {
+  D.Loc = locate(Loc, SM);
+  if (!D.Loc.isValid())
+    return;
+  clang::SourceLocation FileLoc = SM.getFileLoc(Loc);
+  clang::FileID FID = SM.getFileID(FileLoc);
+  if (isMainFile(FID, SM)) {
+    D.SourceLine = Original.lineText(D.Loc.Line).str();
+  } else {
+    bool Invalid = false;
+    llvm::StringRef Buffer = SM.getBufferData(FID, &Invalid);
+    if (!Invalid) {
+      unsigned Offset = SM.getFileOffset(FileLoc);
+      size_t Start = Buffer.rfind('\n', Offset == 0 ? 0 : Offset - 1);
+      Start = (Start == llvm::StringRef::npos || Offset == 0) ? 0 : Start + 1;
+      llvm::StringRef Line =
+          Buffer.substr(Start).take_until([](char C) { return C == '\n'; });
+      D.SourceLine = Line.rtrim('\r').str();
+      // The caret goes under the spelled column even if #line renamed it.
+      D.Loc.Column = Offset - static_cast<unsigned>(Start) + 1;
+    }
+  }
+  D.IncludeStack.clear();
+  for (clang::SourceLocation Inc = SM.getIncludeLoc(FID); Inc.isValid();
+       Inc = SM.getIncludeLoc(SM.getFileID(Inc))) {
+    Location IL = locate(Inc, SM);
+    if (!IL.isValid())
+      break;
+    IL.Column = 0;
+    D.IncludeStack.push_back(IL);
+  }
+}
+
+} // namespace ocepp

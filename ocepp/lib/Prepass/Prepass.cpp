@@ -1,0 +1,40 @@
+//===- Prepass.cpp - Stage 1: the dialect pre-pass ------------------------===//
+
+#include "ocepp/Prepass/Prepass.h"
+#include "ocepp/Basic/Diagnostics.h"
+#include "ocepp/Basic/SourceFile.h"
+#include "ocepp/Prepass/Scanner.h"
+
+namespace ocepp {
+
+Lowering::~Lowering() = default;
+
+void ByteOrderMarkLowering::lower(const SourceFile &File, llvm::ArrayRef<Token>,
+                                  Rewriter &Edits, DiagnosticSink &) {
+  if (File.text().startswith("\xEF\xBB\xBF"))
+    Edits.remove(0, 3);
+}
+
+std::vector<std::unique_ptr<Lowering>> createDefaultLowerings() {
+  std::vector<std::unique_ptr<Lowering>> L;
+  L.push_back(std::make_unique<ByteOrderMarkLowering>());
+  return L;
+}
+
+PrepassResult runPrepass(const SourceFile &File, DiagnosticSink &Diags,
+                         llvm::ArrayRef<std::unique_ptr<Lowering>> Lowerings) {
+  PrepassResult R;
+  unsigned ErrorsBefore = Diags.errorCount();
+  // Tokens of text that is not UTF-8 mean nothing; stop here.
+  if (!validateUtf8(File, Diags))
+    return R;
+  R.Tokens = scanTokens(File, Diags);
+  Rewriter Edits(File.text());
+  for (const auto &L : Lowerings)
+    L->lower(File, R.Tokens, Edits, Diags);
+  R.Lowered = Edits.apply();
+  R.Success = Diags.errorCount() == ErrorsBefore;
+  return R;
+}
+
+} // namespace ocepp
