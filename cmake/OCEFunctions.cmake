@@ -28,7 +28,10 @@ function(oce_lower_source out_var target source)
   get_filename_component(name "${source}" NAME)
   string(MD5 tag "${abs}")
   string(SUBSTRING "${tag}" 0 8 tag)
-  set(out "${CMAKE_CURRENT_BINARY_DIR}/oce_generated/${target}/${tag}/${name}.cpp")
+  set(outdir "${CMAKE_CURRENT_BINARY_DIR}/oce_generated/${target}/${tag}")
+  set(out "${outdir}/${name}.cpp")
+  # Make does not create an output's folder; ocepp writes its files there.
+  file(MAKE_DIRECTORY "${outdir}")
 
   set(incs "$<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>")
   set(defs "$<TARGET_PROPERTY:${target},COMPILE_DEFINITIONS>")

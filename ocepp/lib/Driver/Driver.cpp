@@ -93,7 +93,8 @@ void printVersion(llvm::raw_ostream &OS) {
 
 } // namespace
 
-int runDriver(llvm::ArrayRef<const char *> Args, llvm::raw_ostream &Err) {
+int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
+              llvm::raw_ostream &Err) {
   DiagnosticSink Diags(Err);
   Options Opts;
   if (!parseOptions(Args, Opts, Diags))
@@ -117,6 +118,11 @@ int runDriver(llvm::ArrayRef<const char *> Args, llvm::raw_ostream &Err) {
   }
 
   ParseOptions Parse;
+  static int AddressInThisProgram;
+  Parse.DriverPath =
+      llvm::sys::fs::getMainExecutable(Argv0, &AddressInThisProgram);
+  if (Parse.DriverPath.empty())
+    Parse.DriverPath = Argv0;
   Parse.Standard = Opts.Standard;
   Parse.Includes = Opts.Includes;
   Parse.Macros = Opts.Macros;

@@ -131,16 +131,23 @@ std::string absolutePath(const std::string &Path) {
 
 std::vector<std::string> clangCommandLine(const ParseOptions &Opts,
                                           const std::string &MainFile) {
-  // "clang++" selects the C++ driver mode (libstdc++'s headers). No error
-  // limit: every error in the file is reported. No carets: ocepp prints the
-  // diagnostics (and their count) itself.
-  std::vector<std::string> Args = {
-      "clang++", "-fsyntax-only", "-fno-color-diagnostics",
-      "-fno-caret-diagnostics", "-ferror-limit=0",
-      // An unterminated "..." or '...' in live
-      // code is an error, not Clang's warning.
-      "-Werror=invalid-pp-token", "-std=" + Opts.Standard, "-resource-dir",
-      Opts.ResourceDir};
+  // The driver is named after ocepp itself: it looks for the GCC
+  // installation (libstdc++) next to its own directory and in the system's,
+  // so the header paths it finds are real ones (a bare name would give
+  // "/../lib/gcc/...", which build tools mis-canonicalize on merged-/usr
+  // systems). No error limit: every error is reported. No carets: ocepp
+  // prints the diagnostics and their count itself. An unterminated "..." or
+  // '...' in live code is an error, not Clang's warning.
+  std::vector<std::string> Args = {Opts.DriverPath,
+                                   "--driver-mode=g++",
+                                   "-fsyntax-only",
+                                   "-fno-color-diagnostics",
+                                   "-fno-caret-diagnostics",
+                                   "-ferror-limit=0",
+                                   "-Werror=invalid-pp-token",
+                                   "-std=" + Opts.Standard,
+                                   "-resource-dir",
+                                   Opts.ResourceDir};
   for (const std::string &M : Opts.Macros)
     Args.push_back(llvm::StringRef(M).startswith("-U") ? M : "-D" + M);
   for (const std::string &I : Opts.Includes)

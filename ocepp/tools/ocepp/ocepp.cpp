@@ -6,6 +6,6 @@
 
 int main(int argc, const char **argv) {
   llvm::InitLLVM X(argc, argv); // stack traces on crashes, UTF-8 argv
-  return ocepp::runDriver(llvm::ArrayRef<const char *>(argv + 1, argc - 1),
-                          llvm::errs());
+  return ocepp::runDriver(
+      argv[0], llvm::ArrayRef<const char *>(argv + 1, argc - 1), llvm::errs());
 }

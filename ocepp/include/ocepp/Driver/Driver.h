@@ -10,7 +10,9 @@ namespace ocepp {
 /// Runs ocepp on \p Args (without the program name): the pre-pass, Clang's
 /// parse, the analyses, and the emission, or -verify. Diagnostics go to
 /// \p Err, and C++ to stdout for "-o -". Returns the exit status (0 or 1).
-int runDriver(llvm::ArrayRef<const char *> Args, llvm::raw_ostream &Err);
+/// \p Argv0 is the program's own path (for Clang's driver).
+int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
+              llvm::raw_ostream &Err);
 
 } // namespace ocepp
 

@@ -30,6 +30,7 @@ struct ParseOptions {
       Macros; ///< -D NAME[=VALUE] and -U NAME (as "-UNAME")
   std::vector<std::string> ClangArgs; ///< after '--', passed unchanged
   std::string ResourceDir;            ///< Clang's resource dir
+  std::string DriverPath = "ocepp";   ///< argv[0] for Clang's driver
   std::string DepFile;                ///< make-style dependency file, or ""
   std::string DepTarget;              ///< its target (the output file)
 };

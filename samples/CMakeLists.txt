@@ -1,0 +1,11 @@
+# The thesis's examples as real programs, each built through ocepp with
+# oce_add_executable and run as a test that checks its numbers.
+add_subdirectory(ball_off_table)
+
+# The flagship sample, for the README's first command: build and run it,
+# showing its output.
+add_custom_target(run-flagship
+  COMMAND ball_off_table
+  DEPENDS ball_off_table
+  USES_TERMINAL
+  COMMENT "Running the flagship sample (ball off a table, thesis fig. 6.2)")
