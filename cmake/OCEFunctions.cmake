@@ -7,11 +7,14 @@
 #   oce_lower_source(<out-var> <target> <source> [OCEPP_ARGS <arg>...])
 #
 # A .oce source is translated by ocepp into <build>/oce_generated/<target>/
-# <source>.cpp, which is compiled as the target's C++. ocepp sees the
+# <hash>/<source>.cpp, which is compiled as the target's C++. ocepp sees the
 # target's include directories, definitions and C++ standard, including those
-# of what it links (OCE::runtime, Eigen, ...), so it parses what the compiler
-# compiles. ocepp writes a dependency file, so editing any header the .oce
-# includes runs ocepp again. Other sources are added unchanged.
+# of what it links (OCE::runtime, Eigen, ...), so it finds the headers and
+# macros the compiler will. Compile options are not passed: they are the C++
+# compiler's (g++'s warnings would be unknown to Clang); pass what Clang must
+# see with OCEPP_ARGS -- <clang args>. ocepp writes a dependency file, so
+# editing any header the .oce includes runs ocepp again. Other sources are
+# added unchanged.
 #
 # OCE_OCEPP_TARGET names the ocepp executable target: ocepp in OCE's own
 # tree, OCE::ocepp from an installed package.

@@ -24,13 +24,24 @@ unsigned SourceFile::lineOf(unsigned Offset) const {
 }
 
 unsigned SourceFile::columnOf(unsigned Offset) const {
-  return Offset - LineStarts[lineOf(Offset) - 1] + 1;
+  unsigned Start = LineStarts[lineOf(Offset) - 1];
+  // A byte-order mark is not part of the first line anyone sees.
+  if (Start == 0 && hasByteOrderMark() && Offset >= 3)
+    Start = 3;
+  return Offset - Start + 1;
+}
+
+bool SourceFile::hasByteOrderMark() const {
+  return llvm::StringRef(Text).startswith("\xEF\xBB\xBF");
 }
 
 llvm::StringRef SourceFile::lineText(unsigned Line) const {
   if (Line == 0 || Line > LineStarts.size())
     return {};
-  llvm::StringRef Rest = llvm::StringRef(Text).substr(LineStarts[Line - 1]);
+  unsigned Start = LineStarts[Line - 1];
+  if (Start == 0 && hasByteOrderMark())
+    Start = 3;
+  llvm::StringRef Rest = llvm::StringRef(Text).substr(Start);
   llvm::StringRef L = Rest.take_until([](char C) { return C == '\n'; });
   return L.rtrim('\r');
 }

@@ -11,7 +11,7 @@ Lowering::~Lowering() = default;
 
 void ByteOrderMarkLowering::lower(const SourceFile &File, llvm::ArrayRef<Token>,
                                   Rewriter &Edits, DiagnosticSink &) {
-  if (File.text().startswith("\xEF\xBB\xBF"))
+  if (File.hasByteOrderMark())
     Edits.remove(0, 3);
 }
 

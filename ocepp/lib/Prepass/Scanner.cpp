@@ -36,6 +36,8 @@ public:
       : File(File), Diags(Diags), T(File.text()) {}
 
   std::vector<Token> run() {
+    // C++ averages a token per 4-6 bytes: one allocation for most files.
+    Tokens.reserve(T.size() / 4 + 16);
     while (Pos < T.size())
       step();
     return std::move(Tokens);

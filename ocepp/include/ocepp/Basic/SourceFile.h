@@ -26,10 +26,13 @@ public:
   unsigned size() const { return static_cast<unsigned>(Text.size()); }
 
   /// 1-based line and byte column of \p Offset (an offset equal to size() is
-  /// the end of the last line).
+  /// the end of the last line). Columns of the first line do not count a
+  /// UTF-8 byte-order mark.
   unsigned lineOf(unsigned Offset) const;
   unsigned columnOf(unsigned Offset) const;
-  /// The text of 1-based line \p Line, without its line terminator.
+  bool hasByteOrderMark() const;
+  /// The text of 1-based line \p Line, without its line terminator (and
+  /// without a byte-order mark).
   llvm::StringRef lineText(unsigned Line) const;
   /// The offset where 1-based line \p Line starts.
   unsigned lineStart(unsigned Line) const { return LineStarts[Line - 1]; }

@@ -1,0 +1,32 @@
+# Tests: GoogleTest unit tests of the runtime and of ocepp's stages, lit tests
+# of ocepp (FileCheck and -verify), third-party C++ passed through ocepp, the
+# installed CMake package, and the samples (in samples/).
+include(GoogleTest)
+
+add_subdirectory(unit)
+
+# lit: the tool paths are written into lit.site.cfg.py at configure time.
+set(OCEPP_PATH $<TARGET_FILE:ocepp>)
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_inc 0 OCE_EIGEN_INCLUDE)
+set(OCE_RUNTIME_INCLUDE ${PROJECT_SOURCE_DIR}/runtime/include)
+configure_file(lit/lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py.tmp @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py.tmp)
+add_test(NAME lit.ocepp
+         COMMAND ${Python3_EXECUTABLE} ${OCE_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR}/lit)
+set_tests_properties(lit.ocepp PROPERTIES LABELS "lit")
+
+add_subdirectory(passthrough)
+add_subdirectory(cmake)
+
+# Style: every C++ source is clang-format clean (.clang-format at the root).
+find_program(OCE_CLANG_FORMAT NAMES clang-format clang-format-16 clang-format-14)
+if(OCE_CLANG_FORMAT)
+  add_test(NAME style.clang-format
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${OCE_CLANG_FORMAT}
+                   -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
+else()
+  message(WARNING "clang-format not found: the style test is not run")
+endif()

@@ -1,0 +1,60 @@
+# cmake -DOCE_BUILD_DIR=... -DCONSUMER_SOURCE=... -DWORK_DIR=... -DGENERATOR=...
+#       -P PackageTest.cmake
+cmake_minimum_required(VERSION 3.25)
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  set(last_output "${out}${err}" PARENT_SCOPE)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}${err}")
+  endif()
+endfunction()
+
+function(expect_output program expected)
+  execute_process(COMMAND ${program} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR NOT out STREQUAL "${expected}")
+    message(FATAL_ERROR "${program} printed '${out}' (exit ${rc}), "
+                        "expected '${expected}'")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+set(src ${WORK_DIR}/src)
+set(build ${WORK_DIR}/build)
+file(COPY ${CONSUMER_SOURCE}/ DESTINATION ${src})
+
+run(${CMAKE_COMMAND} --install ${OCE_BUILD_DIR} --prefix ${prefix})
+run(${CMAKE_COMMAND} -S ${src} -B ${build} -G "${GENERATOR}"
+    -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${build})
+if(NOT last_output MATCHES "ocepp .*main\\.oce")
+  message(FATAL_ERROR "the build did not run ocepp:\n${last_output}")
+endif()
+expect_output(${build}/consumer "g = 9.81 m/s^2, oce 0.1.0\n")
+
+# Nothing changed: nothing is rebuilt.
+run(${CMAKE_COMMAND} --build ${build})
+if(last_output MATCHES "ocepp .*main\\.oce")
+  message(FATAL_ERROR "ocepp ran again with nothing changed:\n${last_output}")
+endif()
+
+# Edit the header the .oce includes: ocepp and the compiler run again.
+file(WRITE ${src}/include/planet.h
+     "#pragma once\ninline constexpr double SurfaceGravity = 1.62;\n")
+run(${CMAKE_COMMAND} --build ${build})
+if(NOT last_output MATCHES "ocepp .*main\\.oce")
+  message(FATAL_ERROR "editing an included header did not rerun ocepp:\n"
+                      "${last_output}")
+endif()
+expect_output(${build}/consumer "g = 1.62 m/s^2, oce 0.1.0\n")
+
+# A C++ error in the .oce is reported at the .oce's line.
+file(APPEND ${src}/main.oce "int broken = undeclared;\n")
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${build}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "main\\.oce:12:14: error: use of undeclared identifier 'undeclared'")
+  message(FATAL_ERROR "expected ocepp's error at main.oce:12:14:\n${out}${err}")
+endif()
+message(STATUS "package test with ${GENERATOR}: ok")

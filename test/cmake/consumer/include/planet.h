@@ -1,0 +1,2 @@
+#pragma once
+inline constexpr double SurfaceGravity = 9.81;

@@ -1,0 +1,33 @@
+# lit configuration for ocepp's tests. Tool paths come from lit.site.cfg.py,
+# written by CMake at configure time.
+import os
+import lit.formats
+
+config.name = "ocepp"
+config.test_format = lit.formats.ShTest(execute_external=False)
+config.suffixes = [".oce", ".test"]
+config.excludes = ["Inputs"]
+config.test_source_root = os.path.dirname(__file__)
+config.test_exec_root = os.path.join(config.oce_obj_root, "test", "lit")
+
+# Only what the tests need; keep the environment small and predictable.
+config.environment["LC_ALL"] = "C"
+config.environment.pop("OCEPP_RESOURCE_DIR", None)
+
+config.substitutions.append(("%ocepp", config.ocepp))
+config.substitutions.append(("%FileCheck", config.filecheck))
+config.substitutions.append(("%not", config.not_tool))
+config.substitutions.append(("%cxx", config.cxx))
+config.substitutions.append(("%clangxx", config.clangxx))
+config.substitutions.append(("%python", config.python))
+config.substitutions.append(("%oce_include", config.oce_include))
+config.substitutions.append(("%eigen_include", config.eigen_include))
+config.substitutions.append(("%resource_dir", config.resource_dir))
+# Runs a command as an unprivileged user when the tests run as root (root
+# reads any file, so "unreadable" needs someone else).
+if hasattr(os, "geteuid") and os.geteuid() == 0:
+    config.substitutions.append(
+        ("%unprivileged", "setpriv --reuid=65534 --regid=65534 --clear-groups"))
+    config.available_features.add("root")
+else:
+    config.substitutions.append(("%unprivileged", ""))

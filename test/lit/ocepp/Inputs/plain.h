@@ -1,0 +1,2 @@
+// Input of command-line.test.
+constexpr int plain_value = 7;

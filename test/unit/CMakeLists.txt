@@ -1,0 +1,17 @@
+# Unit tests of the runtime: built with the runtime's flags (exceptions, RTTI).
+add_executable(oce_runtime_tests
+  runtime/ObjectTest.cpp
+  runtime/StateArchiveTest.cpp
+  runtime/LibrariesTest.cpp)
+target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
+gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
+
+# Unit tests of ocepp's stages: built with LLVM's flags, like ocepp.
+add_executable(ocepp_unit_tests
+  ocepp/ScannerTest.cpp
+  ocepp/SourceMapTest.cpp
+  ocepp/EmitterTest.cpp
+  ocepp/OptionsTest.cpp
+  ocepp/VerifierTest.cpp)
+target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
+gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")

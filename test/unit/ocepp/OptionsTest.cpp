@@ -1,0 +1,86 @@
+//===- OptionsTest.cpp - ocepp's command line -----------------------------===//
+
+#include "ocepp/Driver/Options.h"
+#include "ocepp/Basic/Diagnostics.h"
+
+#include <gtest/gtest.h>
+
+using namespace ocepp;
+
+namespace {
+
+struct Parsed {
+  Options Opts;
+  bool Ok;
+  std::string Errors;
+};
+
+Parsed parse(std::vector<const char *> Args) {
+  Parsed P;
+  llvm::raw_string_ostream OS(P.Errors);
+  DiagnosticSink Diags(OS);
+  P.Ok = parseOptions(Args, P.Opts, Diags);
+  OS.flush();
+  return P;
+}
+
+TEST(Options, JoinedAndSeparateForms) {
+  Parsed P = parse({"in.oce", "-o", "out.cpp", "-Ia", "-I", "b", "-DX=1", "-D",
+                    "Y", "-UZ", "-std=c++20", "-verify", "--depfile=out.d",
+                    "--resource-dir=/r"});
+  ASSERT_TRUE(P.Ok) << P.Errors;
+  EXPECT_EQ(P.Opts.Inputs, std::vector<std::string>{"in.oce"});
+  EXPECT_EQ(P.Opts.Output, "out.cpp");
+  EXPECT_EQ(P.Opts.Includes, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(P.Opts.Macros, (std::vector<std::string>{"X=1", "Y", "-UZ"}));
+  EXPECT_EQ(P.Opts.Standard, "c++20");
+  EXPECT_TRUE(P.Opts.Verify);
+  EXPECT_EQ(P.Opts.DepFile, "out.d");
+  EXPECT_EQ(P.Opts.ResourceDir, "/r");
+}
+
+TEST(Options, EverythingAfterDoubleDashGoesToClang) {
+  Parsed P = parse({"in.oce", "--", "-Wall", "-o", "x", "--help"});
+  ASSERT_TRUE(P.Ok);
+  EXPECT_EQ(P.Opts.ClangArgs,
+            (std::vector<std::string>{"-Wall", "-o", "x", "--help"}));
+  EXPECT_FALSE(P.Opts.Help);
+  EXPECT_TRUE(P.Opts.Output.empty());
+}
+
+TEST(Options, OutputDashIsStdout) {
+  Parsed P = parse({"in.oce", "-o", "-"});
+  ASSERT_TRUE(P.Ok);
+  EXPECT_EQ(P.Opts.Output, "-");
+}
+
+TEST(Options, EveryBadArgumentIsReported) {
+  Parsed P = parse({"-frobnicate", "in.oce", "--nope", "-o"});
+  EXPECT_FALSE(P.Ok);
+  EXPECT_NE(P.Errors.find("unknown argument '-frobnicate'"), std::string::npos);
+  EXPECT_NE(P.Errors.find("unknown argument '--nope'"), std::string::npos);
+  EXPECT_NE(P.Errors.find("argument '-o' needs a value (<file>)"),
+            std::string::npos)
+      << P.Errors;
+}
+
+TEST(Options, EmptyJoinedValueIsAnError) {
+  Parsed P = parse({"in.oce", "-std="});
+  EXPECT_FALSE(P.Ok);
+  EXPECT_NE(P.Errors.find("'-std=' needs a value"), std::string::npos);
+}
+
+TEST(Options, HelpAndVersion) {
+  EXPECT_TRUE(parse({"--help"}).Opts.Help);
+  EXPECT_TRUE(parse({"-h"}).Opts.Help);
+  EXPECT_TRUE(parse({"--version"}).Opts.Version);
+  std::string Help;
+  llvm::raw_string_ostream OS(Help);
+  printHelp(OS);
+  OS.flush();
+  for (const char *Opt : {"-o <file>", "-I <dir>", "-D <macro>", "-std=",
+                          "-verify", "--depfile=", "--resource-dir=", "--"})
+    EXPECT_NE(Help.find(Opt), std::string::npos) << Opt;
+}
+
+} // namespace
