@@ -19,24 +19,6 @@ const DiagInfo DiagTable[] = {
 #include "ocepp/Basic/DiagnosticKinds.def"
 };
 
-const char *levelName(Level L) {
-  switch (L) {
-  case Level::Ignored:
-    return "ignored";
-  case Level::Note:
-    return "note";
-  case Level::Remark:
-    return "remark";
-  case Level::Warning:
-    return "warning";
-  case Level::Error:
-    return "error";
-  case Level::Fatal:
-    return "fatal error";
-  }
-  return "error";
-}
-
 // Shows a source line as Clang does: tabs expanded to 8-column stops, and
 // bytes that are not printable text (control bytes, invalid UTF-8) as <XX>.
 // Sets CaretColumn to the 0-based display column of byte column Column.
@@ -83,6 +65,24 @@ std::string displayLine(llvm::StringRef Line, unsigned Column,
   return Out;
 }
 } // namespace
+
+const char *levelName(Level L) {
+  switch (L) {
+  case Level::Ignored:
+    return "ignored";
+  case Level::Note:
+    return "note";
+  case Level::Remark:
+    return "remark";
+  case Level::Warning:
+    return "warning";
+  case Level::Error:
+    return "error";
+  case Level::Fatal:
+    return "fatal error";
+  }
+  return "error";
+}
 
 std::string DiagnosticSink::format(DiagID ID,
                                    llvm::ArrayRef<std::string> Args) {

@@ -12,19 +12,6 @@ namespace ocepp {
 
 namespace {
 
-const char *levelWord(Level L) {
-  switch (L) {
-  case Level::Note:
-    return "note";
-  case Level::Remark:
-    return "remark";
-  case Level::Warning:
-    return "warning";
-  default:
-    return "error";
-  }
-}
-
 // Fatal errors are errors for -verify, as in Clang.
 Level normalized(Level L) { return L == Level::Fatal ? Level::Error : L; }
 
@@ -216,12 +203,12 @@ bool verifyDiagnostics(const VerifyDirectives &Directives,
     int I = static_cast<int>(L);
     if (!Missing[I].empty()) {
       Report.report(DiagID::err_verify_missing, nullptr, 0,
-                    {levelWord(L), Missing[I]});
+                    {levelName(L), Missing[I]});
       Ok = false;
     }
     if (!Unexpected[I].empty()) {
       Report.report(DiagID::err_verify_unexpected, nullptr, 0,
-                    {levelWord(L), Unexpected[I]});
+                    {levelName(L), Unexpected[I]});
       Ok = false;
     }
   }

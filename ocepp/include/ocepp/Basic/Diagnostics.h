@@ -28,6 +28,9 @@ class SourceFile;
 
 enum class Level { Ignored, Note, Remark, Warning, Error, Fatal };
 
+/// "error", "warning", "fatal error", ... as Clang prints them.
+const char *levelName(Level L);
+
 /// ocepp's own diagnostics, declared in DiagnosticKinds.def.
 enum class DiagID {
 #define DIAG(ID, LEVEL, TEXT) ID,
