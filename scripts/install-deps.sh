@@ -13,7 +13,7 @@ packages=(
   # runtime numerics
   libeigen3-dev libsundials-dev libceres-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev hyperfine util-linux clang-format
+  libgtest-dev libgmock-dev libbenchmark-dev util-linux clang-format
 )
 
 missing=()

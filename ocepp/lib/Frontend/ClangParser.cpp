@@ -120,6 +120,39 @@ private:
   DiagnosticSink &Diags;
 };
 
+/// Runs the analysis action like tooling's FrontendActionFactory does, but
+/// lets Clang skip freeing the AST at the end, as the clang binary does
+/// (-disable-free, which tooling turns off): ocepp parses once and exits.
+class OneShotToolAction : public clang::tooling::ToolAction {
+public:
+  OneShotToolAction(const PrepassResult &Prepass, const LocationMapper &Mapper,
+                    llvm::ArrayRef<std::unique_ptr<Analysis>> Analyses,
+                    DiagnosticSink &Diags)
+      : Prepass(Prepass), Mapper(Mapper), Analyses(Analyses), Diags(Diags) {}
+
+  bool runInvocation(std::shared_ptr<clang::CompilerInvocation> Invocation,
+                     clang::FileManager *Files,
+                     std::shared_ptr<clang::PCHContainerOperations> PCH,
+                     clang::DiagnosticConsumer *Consumer) override {
+    Invocation->getFrontendOpts().DisableFree = true;
+    clang::CompilerInstance Compiler(std::move(PCH));
+    Compiler.setInvocation(std::move(Invocation));
+    Compiler.setFileManager(Files);
+    AnalysisAction Action(Prepass, Mapper, Analyses, Diags);
+    Compiler.createDiagnostics(Consumer, /*ShouldOwnClient=*/false);
+    if (!Compiler.hasDiagnostics())
+      return false;
+    Compiler.createSourceManager(*Files);
+    return Compiler.ExecuteAction(Action);
+  }
+
+private:
+  const PrepassResult &Prepass;
+  const LocationMapper &Mapper;
+  llvm::ArrayRef<std::unique_ptr<Analysis>> Analyses;
+  DiagnosticSink &Diags;
+};
+
 std::string absolutePath(const std::string &Path) {
   llvm::SmallString<256> Abs(Path);
   llvm::sys::fs::make_absolute(Abs);
@@ -182,10 +215,10 @@ bool parseAndAnalyze(const SourceFile &Original, const PrepassResult &Prepass,
 
   LocationMapper Mapper(Original, Prepass.Lowered.Map);
   MappingConsumer Consumer(Mapper, Diags);
+  OneShotToolAction Action(Prepass, Mapper, Analyses, Diags);
   clang::tooling::ToolInvocation Invocation(
-      clangCommandLine(Opts, MainPath),
-      std::make_unique<AnalysisAction>(Prepass, Mapper, Analyses, Diags),
-      Files.get());
+      clangCommandLine(Opts, MainPath), &Action, Files.get(),
+      std::make_shared<clang::PCHContainerOperations>());
   Invocation.setDiagnosticConsumer(&Consumer);
   bool Ran = Invocation.run();
   return Ran || Consumer.getNumErrors() != 0;
