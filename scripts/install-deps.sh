@@ -9,11 +9,12 @@ packages=(
   # build tools
   cmake ninja-build g++ make ccache python3
   # ocepp: Clang/LLVM 16 LibTooling, lit and FileCheck, clang++-16 for comparisons
-  clang-16 libclang-16-dev libclang-cpp16-dev llvm-16-dev llvm-16-tools
+  clang-16 libclang-16-dev libclang-common-16-dev libclang-cpp16-dev llvm-16-dev
+  llvm-16-tools
   # runtime numerics
   libeigen3-dev libsundials-dev libceres-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev util-linux clang-format
+  libgtest-dev libgmock-dev googletest libbenchmark-dev util-linux clang-format
 )
 
 missing=()
