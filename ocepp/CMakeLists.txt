@@ -7,7 +7,10 @@ configure_file(include/ocepp/Basic/Version.h.in
 add_library(ocepp_lib STATIC
   lib/Basic/Diagnostics.cpp
   lib/Basic/SourceFile.cpp
+  lib/Dimension/Dimension.cpp
+  lib/Prepass/DimensionLowering.cpp
   lib/Prepass/Prepass.cpp
+  lib/Prepass/Scopes.cpp
   lib/Prepass/Rewriter.cpp
   lib/Prepass/Scanner.cpp
   lib/Prepass/SourceMap.cpp
@@ -15,6 +18,7 @@ add_library(ocepp_lib STATIC
   lib/Frontend/ClangParser.cpp
   lib/Frontend/LocationMapper.cpp
   lib/Analysis/Analysis.cpp
+  lib/Analysis/DimensionCheck.cpp
   lib/Emit/Emitter.cpp
   lib/Verify/Verifier.cpp
   lib/Driver/Driver.cpp

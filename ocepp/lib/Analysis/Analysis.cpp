@@ -1,6 +1,7 @@
 //===- Analysis.cpp - Stage 3: analyses over Clang's AST ------------------===//
 
 #include "ocepp/Analysis/Analysis.h"
+#include "ocepp/Analysis/DimensionCheck.h"
 #include "ocepp/Frontend/LocationMapper.h"
 
 #include "clang/AST/ASTContext.h"
@@ -18,6 +19,11 @@ void AnalysisContext::report(DiagID ID, clang::SourceLocation Loc,
   Diags.report(std::move(D));
 }
 
-std::vector<std::unique_ptr<Analysis>> createDefaultAnalyses() { return {}; }
+std::vector<std::unique_ptr<Analysis>>
+createDefaultAnalyses(const AnalysisOptions &Opts) {
+  std::vector<std::unique_ptr<Analysis>> A;
+  A.push_back(std::make_unique<DimensionCheck>(Opts.DimensionStrict));
+  return A;
+}
 
 } // namespace ocepp

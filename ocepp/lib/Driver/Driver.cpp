@@ -156,7 +156,9 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
 
   PrepassResult Prepass = runPrepass(*Input, Diags, createDefaultLowerings());
   if (Prepass.Success && !Opts.PrepassOnly) {
-    auto Analyses = createDefaultAnalyses();
+    AnalysisOptions AOpts;
+    AOpts.DimensionStrict = Opts.DimStrict;
+    auto Analyses = createDefaultAnalyses(AOpts);
     if (!parseAndAnalyze(*Input, Prepass, Parse, Analyses, Diags))
       Err << "ocepp: error: Clang could not run on '" << Input->name() << "'\n";
   }

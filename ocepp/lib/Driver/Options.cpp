@@ -51,6 +51,9 @@ void apply(OptID ID, llvm::StringRef Value, Options &Opts) {
   case OptID::Verify:
     Opts.Verify = true;
     break;
+  case OptID::DimStrict:
+    Opts.DimStrict = true;
+    break;
   case OptID::DepFile:
     Opts.DepFile = Value.str();
     break;

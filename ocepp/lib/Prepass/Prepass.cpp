@@ -3,6 +3,7 @@
 #include "ocepp/Prepass/Prepass.h"
 #include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Basic/SourceFile.h"
+#include "ocepp/Prepass/DimensionLowering.h"
 #include "ocepp/Prepass/Scanner.h"
 
 namespace ocepp {
@@ -18,6 +19,7 @@ void ByteOrderMarkLowering::lower(const SourceFile &File, llvm::ArrayRef<Token>,
 std::vector<std::unique_ptr<Lowering>> createDefaultLowerings() {
   std::vector<std::unique_ptr<Lowering>> L;
   L.push_back(std::make_unique<ByteOrderMarkLowering>());
+  L.push_back(std::make_unique<DimensionLowering>());
   return L;
 }
 

@@ -8,6 +8,7 @@
 #define OCE_OCE_H
 
 #include "oce/Version.h"
+#include "oce/core/Dimension.h"
 #include "oce/core/Error.h"
 #include "oce/core/Object.h"
 #include "oce/core/StateArchive.h"

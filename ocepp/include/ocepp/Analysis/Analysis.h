@@ -59,8 +59,13 @@ public:
   virtual void run(AnalysisContext &Ctx) = 0;
 };
 
-/// The analyses ocepp runs, in order (none yet: issue 3 adds dimensions).
-std::vector<std::unique_ptr<Analysis>> createDefaultAnalyses();
+struct AnalysisOptions {
+  bool DimensionStrict = false; ///< --dim-strict
+};
+
+/// The analyses ocepp runs, in order.
+std::vector<std::unique_ptr<Analysis>>
+createDefaultAnalyses(const AnalysisOptions &Opts = {});
 
 } // namespace ocepp
 

@@ -19,6 +19,7 @@ struct Options {
   std::vector<std::string> Macros; ///< "NAME[=V]" or "-UNAME"
   std::string Standard = "c++17";
   bool Verify = false;
+  bool DimStrict = false;
   std::string DepFile;
   std::string ResourceDir;
   bool PrepassOnly = false;

@@ -1,0 +1,87 @@
+//===- Dimension.h - Physical dimensions as powers of base ones -*- C++ -*-===//
+//
+// A dimension is a product of powers of the seven SI base dimensions (thesis
+// §7.2.5, extended from M, L, T):
+//
+//   M mass, L length, T time, I electric current, K temperature,
+//   N amount of substance, J luminous intensity.
+//
+// Powers are exact rationals, so sqrt(Area) is Length and sqrt(Length) is
+// L1/2 until it is squared again.
+//
+//===----------------------------------------------------------------------===//
+#ifndef OCEPP_DIMENSION_DIMENSION_H
+#define OCEPP_DIMENSION_DIMENSION_H
+
+#include "llvm/ADT/StringRef.h"
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace ocepp {
+
+/// An exact rational power, always in lowest terms with a positive
+/// denominator.
+struct Rational {
+  long Num = 0;
+  long Den = 1;
+
+  Rational() = default;
+  Rational(long N, long D = 1);
+  bool isZero() const { return Num == 0; }
+  bool isInteger() const { return Den == 1; }
+  Rational operator+(Rational O) const;
+  Rational operator-() const { return Rational(-Num, Den); }
+  Rational operator*(Rational O) const;
+  bool operator==(Rational O) const { return Num == O.Num && Den == O.Den; }
+  bool operator!=(Rational O) const { return !(*this == O); }
+};
+
+class Dimension {
+public:
+  static constexpr unsigned NumBase = 7;
+  /// "MLTIKNJ": the letter of each base dimension, in order.
+  static constexpr const char *Letters = "MLTIKNJ";
+
+  Dimension() = default;
+  /// From integer powers in the order of Letters.
+  static Dimension fromPowers(const std::array<long, NumBase> &Powers);
+
+  Rational power(unsigned Base) const { return Powers[Base]; }
+  void setPower(unsigned Base, Rational P) { Powers[Base] = P; }
+  bool isDimensionless() const;
+  bool isIntegral() const; ///< every power an integer
+
+  Dimension operator*(const Dimension &O) const;
+  Dimension operator/(const Dimension &O) const;
+  Dimension pow(Rational P) const;
+  bool operator==(const Dimension &O) const { return Powers == O.Powers; }
+  bool operator!=(const Dimension &O) const { return !(*this == O); }
+
+  /// The declaration's notation: "MLT-2", "L1/2", "1" when dimensionless.
+  std::string str() const;
+  /// Integer powers (only when isIntegral()).
+  std::array<long, NumBase> integerPowers() const;
+
+private:
+  std::array<Rational, NumBase> Powers{};
+};
+
+/// The index of base dimension letter \p C in Dimension::Letters, or -1.
+int baseDimensionIndex(char C);
+
+/// The result of parsing the text of a declaration after "dimension:".
+struct DimensionParse {
+  std::optional<Dimension> Value;
+  unsigned ErrorOffset = 0; ///< offset in the text of the offending character
+  std::string Error;        ///< why it is malformed
+};
+
+/// Parses "MLT-2", "M L2 T-2", "M-1L-3T2", "1" (the text between ':' and
+/// ';', surrounding blanks allowed).
+DimensionParse parseDimension(llvm::StringRef Text);
+
+} // namespace ocepp
+
+#endif // OCEPP_DIMENSION_DIMENSION_H
