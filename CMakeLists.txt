@@ -26,14 +26,14 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(OCEDependencies)
 
+# The CMake functions users call (oce_add_executable); stdlib and samples use
+# them from the build tree exactly as an installed package provides them.
+set(OCE_OCEPP_TARGET ocepp)
+include(OCEFunctions)
+
 add_subdirectory(runtime)
 add_subdirectory(ocepp)
 add_subdirectory(stdlib)
-
-# The CMake functions users call (oce_add_executable); samples use them from
-# the build tree exactly as an installed package provides them.
-set(OCE_OCEPP_TARGET ocepp)
-include(OCEFunctions)
 
 # Before any add_test: the samples register theirs too.
 if(OCE_BUILD_TESTS)

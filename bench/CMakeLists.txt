@@ -19,3 +19,35 @@ add_custom_target(bench-ocepp
   DEPENDS ocepp
   USES_TERMINAL
   COMMENT "ocepp vs clang++-16 -fsyntax-only (results in ${CMAKE_CURRENT_BINARY_DIR}/ocepp-vs-clang.md)")
+
+# Zero overhead: the same kernel on double and on dimension-checked
+# quantities (the .oce goes through ocepp), same flags (-O2). The harness
+# checks they agree bit for bit, then times both; the kernels' code sizes are
+# printed by the bench-dimensions-size target.
+if(benchmark_FOUND)
+  add_library(oce_chain_double OBJECT dimensions/ChainDouble.cpp)
+  oce_add_library(oce_chain_quantities STATIC dimensions/ChainQuantities.oce)
+  target_link_libraries(oce_chain_quantities PUBLIC OCE::stdlib)
+  target_include_directories(oce_chain_quantities PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dimensions)
+  foreach(t oce_chain_double oce_chain_quantities)
+    target_compile_options(${t} PRIVATE -O2)
+  endforeach()
+  add_executable(oce_dimensions_bench dimensions/ChainBench.cpp
+                 $<TARGET_OBJECTS:oce_chain_double>)
+  target_link_libraries(oce_dimensions_bench PRIVATE oce_chain_quantities
+                        benchmark::benchmark)
+  add_custom_target(bench-dimensions-size
+    COMMAND nm -S --size-sort -C $<TARGET_OBJECTS:oce_chain_double>
+            $<TARGET_FILE:oce_chain_quantities>
+    DEPENDS oce_chain_double oce_chain_quantities
+    COMMAND_EXPAND_LISTS
+    COMMENT "Code size of the chain kernel on double and on quantities")
+endif()
+if(benchmark_FOUND)
+  add_custom_target(bench-dimensions-instructions
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dimensions/count-instructions.sh
+            $<TARGET_FILE:oce_dimensions_bench>
+    DEPENDS oce_dimensions_bench
+    USES_TERMINAL
+    COMMENT "Instructions of the chain kernel on double and on quantities (callgrind)")
+endif()

@@ -5,6 +5,8 @@
 #   oce_add_library(<name> [STATIC|SHARED] <source>... [OCEPP_ARGS <arg>...])
 #   oce_target_sources(<target> <source>... [OCEPP_ARGS <arg>...])
 #   oce_lower_source(<out-var> <target> <source> [OCEPP_ARGS <arg>...])
+#   oce_add_header_library(<name> PREFIX <dir> <source.oce>...
+#                          [OCEPP_ARGS <arg>...])
 #
 # A .oce source is translated by ocepp into <build>/oce_generated/<target>/
 # <hash>/<source>.cpp, which is compiled as the target's C++. ocepp sees the
@@ -88,4 +90,38 @@ function(oce_add_library name)
   add_library(${name} ${kind})
   oce_target_sources(${name} ${ARG_UNPARSED_ARGUMENTS} OCEPP_ARGS ${ARG_OCEPP_ARGS})
   target_link_libraries(${name} PUBLIC OCE::runtime)
+endfunction()
+
+# A header-only library written in .oce: each <source>.oce is translated by
+# ocepp into <build>/include/<PREFIX>/<source>.h (its #line directives lead
+# the C++ compiler back to the .oce), and <name> is an INTERFACE library
+# whose users include <PREFIX/source.h>. Linking it also links OCE::runtime.
+function(oce_add_header_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "PREFIX" "OCEPP_ARGS")
+  set(include_dir "${CMAKE_CURRENT_BINARY_DIR}/include")
+  set(headers "")
+  foreach(source IN LISTS ARG_UNPARSED_ARGUMENTS)
+    get_filename_component(abs "${source}" ABSOLUTE)
+    get_filename_component(stem "${source}" NAME_WE)
+    set(out "${include_dir}/${ARG_PREFIX}/${stem}.h")
+    get_filename_component(outdir "${out}" DIRECTORY)
+    file(MAKE_DIRECTORY "${outdir}")
+    add_custom_command(
+      OUTPUT "${out}"
+      COMMAND ${OCE_OCEPP_TARGET} "${abs}" -o "${out}" "--depfile=${out}.d"
+              ${ARG_OCEPP_ARGS}
+      DEPENDS "${abs}" ${OCE_OCEPP_TARGET}
+      DEPFILE "${out}.d"
+      COMMENT "ocepp ${source} -> ${ARG_PREFIX}/${stem}.h"
+      VERBATIM)
+    list(APPEND headers "${out}")
+  endforeach()
+  add_custom_target(${name}_headers DEPENDS ${headers})
+  add_library(${name} INTERFACE)
+  add_dependencies(${name} ${name}_headers)
+  target_include_directories(${name} INTERFACE
+    "$<BUILD_INTERFACE:${include_dir}>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  target_link_libraries(${name} INTERFACE OCE::runtime)
+  set_property(TARGET ${name} PROPERTY OCE_GENERATED_HEADERS "${headers}")
 endfunction()

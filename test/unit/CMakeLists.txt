@@ -15,3 +15,8 @@ add_executable(ocepp_unit_tests
   ocepp/VerifierTest.cpp)
 target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
 gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
+
+# The stdlib's quantities, built through ocepp (which checks every formula).
+oce_add_executable(oce_stdlib_tests stdlib/QuantitiesTest.oce)
+target_link_libraries(oce_stdlib_tests PRIVATE OCE::stdlib GTest::gtest_main)
+gtest_discover_tests(oce_stdlib_tests TEST_PREFIX "stdlib.")
