@@ -51,3 +51,20 @@ if(benchmark_FOUND)
     USES_TERMINAL
     COMMENT "Instructions of the chain kernel on double and on quantities (callgrind)")
 endif()
+
+# ocepp on a 2,000-line dimensioned program against clang++-16 -fsyntax-only
+# on ocepp's output of it: what the dimension check adds to the parse.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dimensioned_2000.oce
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/dimensions/generate_program.py
+          ${CMAKE_CURRENT_BINARY_DIR}/dimensioned_2000.oce --lines 2000
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dimensions/generate_program.py)
+add_custom_target(bench-ocepp-dimensions
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ocepp/compare_with_clang.py
+          --ocepp $<TARGET_FILE:ocepp> --clang ${OCE_CLANGXX} --clang-on-output
+          --out ${CMAKE_CURRENT_BINARY_DIR}/ocepp-dimensions-vs-clang.md
+          ${CMAKE_CURRENT_BINARY_DIR}/dimensioned_2000.oce
+          -- -std=c++17 -I${PROJECT_BINARY_DIR}/stdlib/include
+  DEPENDS ocepp oce_stdlib_headers ${CMAKE_CURRENT_BINARY_DIR}/dimensioned_2000.oce
+  USES_TERMINAL
+  COMMENT "ocepp on 2,000 dimensioned lines vs clang++-16 -fsyntax-only on its output")

@@ -37,16 +37,23 @@ def main():
     p.add_argument("--runs", type=int, default=20)
     p.add_argument("--warmup", type=int, default=3)
     p.add_argument("--out", help="also write the result as Markdown here")
+    p.add_argument("--clang-on-output", action="store_true",
+                   help="clang parses ocepp's output instead of the input")
     p.add_argument("input")
     p.add_argument("flags", nargs="*")
     a = p.parse_args()
 
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out.cpp")
+        clang_input = a.input
+        if a.clang_on_output:
+            subprocess.run([a.ocepp, a.input, "-o", out] + a.flags, check=True)
+            clang_input = os.path.join(tmp, "lowered.cpp")
+            os.replace(out, clang_input)
         commands = {
             "ocepp": [a.ocepp, a.input, "-o", out] + a.flags,
             "clang++ -fsyntax-only": [a.clang, "-fsyntax-only", "-x", "c++"]
-                                     + a.flags + [a.input],
+                                     + a.flags + [clang_input],
         }
         for _ in range(a.warmup):
             for cmd in commands.values():
@@ -69,7 +76,9 @@ def main():
                  min(results["clang++ -fsyntax-only"]["cpu"]))
     lines = [
         f"{a.runs} alternating runs of each after {a.warmup} warm-up runs; "
-        f"input `{os.path.basename(a.input)}`, flags `{' '.join(a.flags)}`",
+        f"input `{os.path.basename(a.input)}`"
+        + (" (clang parses ocepp's output)" if a.clang_on_output else "")
+        + f", flags `{' '.join(a.flags)}`",
         "",
         "| command | median CPU [s] | min CPU [s] | median wall [s] |",
         "|:---|---:|---:|---:|",

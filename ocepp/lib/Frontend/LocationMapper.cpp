@@ -5,6 +5,7 @@
 #include "ocepp/Prepass/SourceMap.h"
 
 #include "clang/Basic/SourceManager.h"
+#include "llvm/Support/MemoryBuffer.h"
 
 namespace ocepp {
 
@@ -36,6 +37,49 @@ Location LocationMapper::locate(clang::SourceLocation Loc,
   return L;
 }
 
+const SourceFile *LocationMapper::writtenFile(const std::string &Name) const {
+  auto It = WrittenFiles.find(Name);
+  if (It != WrittenFiles.end())
+    return It->second.get();
+  std::unique_ptr<SourceFile> &F = WrittenFiles[Name];
+  auto Buffer = llvm::MemoryBuffer::getFile(Name, /*IsText=*/false,
+                                            /*RequiresNullTerminator=*/false);
+  if (Buffer)
+    F = std::make_unique<SourceFile>(Name, (*Buffer)->getBuffer().str());
+  return F.get();
+}
+
+void LocationMapper::showWrittenLine(Diagnostic &D) const {
+  const SourceFile *F = writtenFile(D.Loc.File);
+  if (!F || D.Loc.Line > F->lineCount())
+    return;
+  llvm::StringRef Written = F->lineText(D.Loc.Line);
+  llvm::StringRef Generated = D.SourceLine;
+  // A generated line is the written one with (usually) one construct
+  // lowered: the same prefix and suffix around a changed middle. A column in
+  // the prefix or the suffix maps exactly; one in the middle maps to the
+  // start of the written construct.
+  size_t Prefix = 0;
+  while (Prefix < Written.size() && Prefix < Generated.size() &&
+         Written[Prefix] == Generated[Prefix])
+    ++Prefix;
+  size_t Suffix = 0;
+  while (Suffix < Written.size() - Prefix &&
+         Suffix < Generated.size() - Prefix &&
+         Written[Written.size() - 1 - Suffix] ==
+             Generated[Generated.size() - 1 - Suffix])
+    ++Suffix;
+  size_t Col = D.Loc.Column - 1;
+  if (Col >= Prefix) {
+    if (Col >= Generated.size() - Suffix && Col <= Generated.size())
+      Col = Col - Generated.size() + Written.size();
+    else
+      Col = Prefix;
+  }
+  D.SourceLine = Written.str();
+  D.Loc.Column = static_cast<unsigned>(Col) + 1;
+}
+
 void LocationMapper::fill(Diagnostic &D, clang::SourceLocation Loc,
                           const clang::SourceManager &SM) const {
   D.Loc = locate(Loc, SM);
@@ -57,6 +101,9 @@ void LocationMapper::fill(Diagnostic &D, clang::SourceLocation Loc,
       D.SourceLine = Line.rtrim('\r').str();
       // The caret goes under the spelled column even if #line renamed it.
       D.Loc.Column = Offset - static_cast<unsigned>(Start) + 1;
+      const clang::FileEntry *Entry = SM.getFileEntryForID(FID);
+      if (Entry && Entry->getName() != D.Loc.File)
+        showWrittenLine(D);
     }
   }
   D.IncludeStack.clear();

@@ -3,7 +3,8 @@
 // Clang parses the lowered text under the .oce's name. A location in it is
 // mapped through the pre-pass's source map to the original line and column,
 // and shown with the original line; locations in headers are used as Clang
-// presumes them. Macro locations are reported at the file location Clang
+// presumes them (and a header that ocepp generated from a .oce shows the
+// .oce's line). Macro locations are reported at the file location Clang
 // would point at (the expansion site, or the spelled macro argument).
 //
 //===----------------------------------------------------------------------===//
@@ -12,7 +13,12 @@
 
 #include "ocepp/Basic/Diagnostics.h"
 
+#include "ocepp/Basic/SourceFile.h"
+
 #include "clang/Basic/SourceLocation.h"
+
+#include <map>
+#include <memory>
 
 namespace clang {
 class SourceManager;
@@ -20,7 +26,6 @@ class SourceManager;
 
 namespace ocepp {
 
-class SourceFile;
 class SourceMap;
 
 class LocationMapper {
@@ -37,8 +42,14 @@ public:
 
 private:
   bool isMainFile(clang::FileID FID, const clang::SourceManager &SM) const;
+  /// For a header that #line names after another file (ocepp's own output
+  /// of a .oce): shows that file's line, with the column mapped onto it.
+  void showWrittenLine(Diagnostic &D) const;
+  const SourceFile *writtenFile(const std::string &Name) const;
+
   const SourceFile &Original;
   const SourceMap &Map;
+  mutable std::map<std::string, std::unique_ptr<SourceFile>> WrittenFiles;
 };
 
 } // namespace ocepp
