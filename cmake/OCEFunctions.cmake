@@ -99,6 +99,14 @@ endfunction()
 function(oce_add_header_library name)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "PREFIX" "OCEPP_ARGS")
   set(include_dir "${CMAKE_CURRENT_BINARY_DIR}/include")
+  add_library(${name} INTERFACE)
+  target_include_directories(${name} INTERFACE
+    "$<BUILD_INTERFACE:${include_dir}>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+  target_link_libraries(${name} INTERFACE OCE::runtime)
+  # ocepp sees what the library's users will: its own headers (so one may
+  # include another, generated before it) and those of what it links.
+  set(incs "$<TARGET_PROPERTY:${name},INTERFACE_INCLUDE_DIRECTORIES>")
   set(headers "")
   foreach(source IN LISTS ARG_UNPARSED_ARGUMENTS)
     get_filename_component(abs "${source}" ABSOLUTE)
@@ -109,19 +117,16 @@ function(oce_add_header_library name)
     add_custom_command(
       OUTPUT "${out}"
       COMMAND ${OCE_OCEPP_TARGET} "${abs}" -o "${out}" "--depfile=${out}.d"
+              "$<$<BOOL:${incs}>:-I$<JOIN:${incs},;-I>>"
               ${ARG_OCEPP_ARGS}
-      DEPENDS "${abs}" ${OCE_OCEPP_TARGET}
+      DEPENDS "${abs}" ${OCE_OCEPP_TARGET} ${headers}
       DEPFILE "${out}.d"
       COMMENT "ocepp ${source} -> ${ARG_PREFIX}/${stem}.h"
+      COMMAND_EXPAND_LISTS
       VERBATIM)
     list(APPEND headers "${out}")
   endforeach()
   add_custom_target(${name}_headers DEPENDS ${headers})
-  add_library(${name} INTERFACE)
   add_dependencies(${name} ${name}_headers)
-  target_include_directories(${name} INTERFACE
-    "$<BUILD_INTERFACE:${include_dir}>"
-    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-  target_link_libraries(${name} INTERFACE OCE::runtime)
   set_property(TARGET ${name} PROPERTY OCE_GENERATED_HEADERS "${headers}")
 endfunction()

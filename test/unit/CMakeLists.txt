@@ -17,6 +17,6 @@ target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
 gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
 
 # The stdlib's quantities, built through ocepp (which checks every formula).
-oce_add_executable(oce_stdlib_tests stdlib/QuantitiesTest.oce)
+oce_add_executable(oce_stdlib_tests stdlib/QuantitiesTest.oce stdlib/VectorsTest.oce)
 target_link_libraries(oce_stdlib_tests PRIVATE OCE::stdlib GTest::gtest_main)
 gtest_discover_tests(oce_stdlib_tests TEST_PREFIX "stdlib.")
