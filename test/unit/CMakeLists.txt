@@ -12,7 +12,8 @@ add_executable(ocepp_unit_tests
   ocepp/SourceMapTest.cpp
   ocepp/EmitterTest.cpp
   ocepp/OptionsTest.cpp
-  ocepp/VerifierTest.cpp)
+  ocepp/VerifierTest.cpp
+  ocepp/DimensionTest.cpp)
 target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
 gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
 

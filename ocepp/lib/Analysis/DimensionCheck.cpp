@@ -9,8 +9,11 @@
 //             cascades).
 //
 // Checks happen where dimensions meet: + - % and comparisons (equal),
-// conversions and constructions into a dimensioned type (equal), compound
-// assignments, '?:' branches, returns, call arguments, math functions.
+// conversions and constructions into a dimensioned type (equal), every
+// initialization (variables, members' defaults, constructors' initializers,
+// the elements of braces), assignments and compound assignments, '?:'
+// branches, returns, call arguments (direct, through pointers, to
+// operators), math functions.
 //
 //===----------------------------------------------------------------------===//
 
@@ -132,6 +135,12 @@ public:
     Functions.push_back(L->getCallOperator());
     bool R = RecursiveASTVisitor::TraverseLambdaExpr(L);
     Functions.pop_back();
+    // A generic lambda's body above is its pattern; each call instantiates
+    // it for the argument types, as a function template.
+    if (FunctionTemplateDecl *FT = L->getDependentCallOperator())
+      for (FunctionDecl *Spec : FT->specializations())
+        if (R && Spec->hasBody())
+          R = TraverseDecl(Spec);
     return R;
   }
 
@@ -157,6 +166,30 @@ public:
     if (I.isKnown() && VD->getType()->getContainedDeducedType())
       Inferred[VD] = I; // auto carries what it was initialized with
     return true;
+  }
+
+  bool VisitFieldDecl(FieldDecl *FD) {
+    const Expr *Init = FD->getInClassInitializer();
+    if (!Init || FD->getType()->isDependentType() || Init->isTypeDependent())
+      return true;
+    if (std::optional<Declared> Target = declared(FD->getType()))
+      checkValue(Init, *Target, DiagID::err_dim_init, {});
+    return true;
+  }
+
+  bool TraverseConstructorInitializer(CXXCtorInitializer *Init) {
+    // A member or base initializer, as written: 'Holder() : t(gl) {}'.
+    if (Init->isWritten() && Init->getInit() &&
+        !Init->getInit()->isTypeDependent()) {
+      QualType T;
+      if (FieldDecl *FD = Init->getAnyMember())
+        T = FD->getType();
+      else if (const Type *Base = Init->getBaseClass())
+        T = QualType(Base, 0);
+      if (std::optional<Declared> Target = declared(T))
+        checkValue(Init->getInit(), *Target, DiagID::err_dim_init, {});
+    }
+    return RecursiveASTVisitor::TraverseConstructorInitializer(Init);
   }
 
   bool VisitReturnStmt(ReturnStmt *RS) {
@@ -199,19 +232,30 @@ private:
     return R;
   }
 
-  /// The class's own declaration, or the one it inherits (the first base
-  /// that has one, as C++ name lookup finds it).
+  /// The class's own declaration, or the one it inherits, as C++ name
+  /// lookup of the alias from outside the class finds it (and
+  /// oce::dimension_of): through public bases only, and none when two bases
+  /// have different ones (an ambiguous name).
   std::optional<Declared> lookUp(const CXXRecordDecl *RD) {
     for (const NamedDecl *ND : RD->lookup(AliasName))
-      if (const auto *TA = dyn_cast<TypeAliasDecl>(ND))
+      if (const auto *TA = dyn_cast<TypeAliasDecl>(ND->getUnderlyingDecl()))
         if (std::optional<Dimension> D = decode(TA->getUnderlyingType()))
           return Declared{*D, RD, TA};
-    for (const CXXBaseSpecifier &B : RD->bases())
-      if (std::optional<Declared> D = declared(B.getType())) {
-        D->Record = RD;
-        return D;
+    std::optional<Declared> Found;
+    for (const CXXBaseSpecifier &B : RD->bases()) {
+      if (B.getAccessSpecifier() != AS_public)
+        continue;
+      std::optional<Declared> D = declared(B.getType());
+      if (!D)
+        continue;
+      if (Found && Found->D != D->D)
+        return std::nullopt;
+      if (!Found) {
+        Found = D;
+        Found->Record = RD;
       }
-    return std::nullopt;
+    }
+    return Found;
   }
 
   /// ::oce::Dimension<M, L, T, I, K, N, J> to a Dimension.
@@ -303,7 +347,50 @@ private:
       return construct(C);
     if (const auto *C = dyn_cast<CallExpr>(E))
       return call(C);
+    if (const auto *IL = dyn_cast<InitListExpr>(E))
+      return initList(IL);
     return fromType(E->getType());
+  }
+
+  /// Braces around the elements of an array, an aggregate or a
+  /// std::initializer_list: each element initializes its own element or
+  /// member; braces around one scalar carry its dimension.
+  DimInfo initList(const InitListExpr *IL) {
+    if (!IL->isSemanticForm())
+      if (const InitListExpr *Sem = IL->getSemanticForm())
+        return eval(Sem);
+    QualType T = IL->getType();
+    if (const ArrayType *AT = AST.getAsArrayType(T)) {
+      if (std::optional<Declared> Target = declared(AT->getElementType()))
+        for (const Expr *Init : IL->inits())
+          if (!isa<ImplicitValueInitExpr>(Init))
+            checkValue(Init, *Target, DiagID::err_dim_init, {});
+      return {};
+    }
+    const auto *RD = T->getAsCXXRecordDecl();
+    if (!RD) {
+      if (IL->getNumInits() == 1)
+        return eval(IL->getInit(0));
+      return {};
+    }
+    std::vector<QualType> Elements;
+    if (const FieldDecl *FD = IL->getInitializedFieldInUnion()) {
+      Elements.push_back(FD->getType());
+    } else {
+      for (const CXXBaseSpecifier &B : RD->bases())
+        Elements.push_back(B.getType());
+      for (const FieldDecl *FD : RD->fields())
+        if (!FD->isUnnamedBitfield())
+          Elements.push_back(FD->getType());
+    }
+    for (unsigned I = 0; I < IL->getNumInits() && I < Elements.size(); ++I) {
+      const Expr *Init = IL->getInit(I);
+      if (isa<ImplicitValueInitExpr>(Init))
+        continue;
+      if (std::optional<Declared> Target = declared(Elements[I]))
+        checkValue(Init, *Target, DiagID::err_dim_init, {});
+    }
+    return fromType(T);
   }
 
   DimInfo cast(const CastExpr *C) {
@@ -349,14 +436,20 @@ private:
   DimInfo overloadedOperator(const CXXOperatorCallExpr *Op) {
     OverloadedOperatorKind K = Op->getOperator();
     unsigned N = Op->getNumArgs();
+    if (K == OO_Call || K == OO_Subscript || N > 2) {
+      // operator(), operator[] (any number of arguments): as for calls.
+      checkArguments(Op);
+      DimInfo R = fromType(Op->getType());
+      if (R.K == DimInfo::Unknown && Op->getDirectCallee())
+        return deducedReturn(Op->getDirectCallee()); // a lambda's 'auto'
+      return R;
+    }
     if (N == 1) {
       if (K == OO_Minus || K == OO_Plus || K == OO_PlusPlus ||
           K == OO_MinusMinus)
         return eval(Op->getArg(0));
       return fromType(Op->getType());
     }
-    if (N != 2)
-      return fromType(Op->getType());
     std::optional<BinaryOperatorKind> B;
     switch (K) {
     case OO_Plus:
@@ -420,7 +513,7 @@ private:
       break;
     }
     if (!B) {
-      checkArguments(Op); // operator(), operator[]: arguments as for calls
+      checkArguments(Op); // '<<', '&&', '->*', ...: arguments as for calls
       return fromType(Op->getType());
     }
     return binary(*B, Op->getArg(0), Op->getArg(1), Op->getOperatorLoc(), Op,
@@ -475,10 +568,11 @@ private:
         if (!Dim.D.isDimensionless()) {
           report(Other->getExprLoc(), DiagID::err_dim_unknown_operand,
                  {"'" + text(Other) + "'", describe(Dim, A.isKnown() ? L : R)});
+          noteDeclared(Dim);
           return DimInfo::poisoned();
         }
       }
-      if (K >= BO_LT && K <= BO_Cmp)
+      if (BinaryOperator::isComparisonOp(K))
         return {};
       if (K == BO_AddAssign || K == BO_SubAssign || K == BO_RemAssign)
         return A.isKnown() ? A : fromType(E->getType());
@@ -514,6 +608,7 @@ private:
                {K == BO_MulAssign ? "multiply" : "divide", describe(A, L),
                 describe(B, R), "[" + D.str() + "]"});
         noteDeclared(A);
+        noteDeclared(B);
         return DimInfo::poisoned();
       }
       return A;
@@ -525,8 +620,8 @@ private:
   }
 
   /// \p E without the conversions that only carry its dimension: implicit
-  /// casts, temporaries, and one-argument (converting or copying)
-  /// constructions. \p Wrappers receives what was peeled.
+  /// casts, temporaries, one-argument (converting or copying) constructions
+  /// and conversion functions. \p Wrappers receives what was peeled.
   const Expr *peel(const Expr *E, std::vector<const Expr *> &Wrappers) {
     while (E) {
       const Expr *Inner = nullptr;
@@ -540,9 +635,13 @@ private:
         Inner = P->getSubExpr();
       else if (const auto *IC = dyn_cast<ImplicitCastExpr>(E))
         Inner = IC->getSubExpr();
-      else if (const auto *C = dyn_cast<CXXConstructExpr>(E))
-        if (C->getNumArgs() == 1 && !isa<CXXDefaultArgExpr>(C->getArg(0)))
+      else if (const auto *C = dyn_cast<CXXConstructExpr>(E)) {
+        if (isConversion(C))
           Inner = C->getArg(0);
+      } else if (const auto *MC = dyn_cast<CXXMemberCallExpr>(E)) {
+        if (isa_and_nonnull<CXXConversionDecl>(MC->getMethodDecl()))
+          Inner = MC->getImplicitObjectArgument();
+      }
       if (!Inner)
         break;
       Wrappers.push_back(E);
@@ -595,9 +694,31 @@ private:
     return A.isKnown() ? A : B.isKnown() ? B : fromType(C->getType());
   }
 
+  /// One written argument (the others defaulted), to a copy or a
+  /// conversion: a constructor whose parameter has no dimension of its own
+  /// ('Length(Scalar)', 'Length(double)', a template's 'Length(Q)') or a
+  /// copy or move. One that takes a dimensioned value ('Spring(Stiffness)',
+  /// 'Frequency(Time period)') is a call.
+  bool isConversion(const CXXConstructExpr *C) {
+    if (C->getNumArgs() == 0 || isa<CXXDefaultArgExpr>(C->getArg(0)))
+      return false;
+    for (unsigned I = 1; I < C->getNumArgs(); ++I)
+      if (!isa<CXXDefaultArgExpr>(C->getArg(I)))
+        return false;
+    const CXXConstructorDecl *Ctor = C->getConstructor();
+    if (!Ctor || Ctor->getNumParams() == 0 || Ctor->isCopyOrMoveConstructor())
+      return true;
+    // 'template <class Q> Length(Q)' takes the argument's own type.
+    if (const FunctionTemplateDecl *FT = Ctor->getPrimaryTemplate())
+      if (FT->getTemplatedDecl()->getNumParams() > 0 &&
+          FT->getTemplatedDecl()->getParamDecl(0)->getType()->isDependentType())
+        return true;
+    return !declared(Ctor->getParamDecl(0)->getType());
+  }
+
   DimInfo construct(const CXXConstructExpr *C) {
     std::optional<Declared> Target = declared(C->getType());
-    if (C->getNumArgs() == 1 && !isa<CXXDefaultArgExpr>(C->getArg(0))) {
+    if (isConversion(C)) {
       // A conversion or copy: the value keeps its dimension, or must match.
       const Expr *Arg = C->getArg(0);
       DimInfo I = eval(Arg);
@@ -622,11 +743,31 @@ private:
       if (Rule != MathRule::None && C->getNumArgs() >= 1)
         return math(Rule, FD, C);
     }
+    if (const auto *MC = dyn_cast<CXXMemberCallExpr>(C))
+      if (isa_and_nonnull<CXXConversionDecl>(MC->getMethodDecl()))
+        return conversionFunction(MC);
     checkArguments(C);
     DimInfo R = fromType(C->getType());
     if (R.K == DimInfo::Unknown && FD)
       return deducedReturn(FD);
     return R;
+  }
+
+  /// 'operator Scalar()', 'operator double()': the object's value, in
+  /// another type, as for a constructor that converts.
+  DimInfo conversionFunction(const CXXMemberCallExpr *MC) {
+    const Expr *Object = MC->getImplicitObjectArgument();
+    DimInfo I = eval(Object);
+    std::optional<Declared> Target = declared(MC->getType());
+    if (!Target)
+      return I;
+    if (I.isKnown() && I.D != Target->D) {
+      reportConvert(Object->getExprLoc(), I, Object, *Target);
+      return DimInfo::poisoned();
+    }
+    if (I.K == DimInfo::Poisoned)
+      return I;
+    return fromType(MC->getType());
   }
 
   DimInfo math(MathRule Rule, const FunctionDecl *FD, const CallExpr *C) {
@@ -712,8 +853,13 @@ private:
   /// The dimension a function with a deduced return type returns: that of
   /// its first return statement with a known one.
   DimInfo deducedReturn(const FunctionDecl *FD) {
-    if (!FD->getDeclaredReturnType()->getContainedDeducedType() ||
-        !FD->hasBody())
+    // An instantiation's declared type is the deduced one; its pattern's
+    // says 'auto'.
+    const FunctionDecl *Pattern = FD->getTemplateInstantiationPattern();
+    if (!FD->hasBody() ||
+        (!FD->getDeclaredReturnType()->getContainedDeducedType() &&
+         !(Pattern &&
+           Pattern->getDeclaredReturnType()->getContainedDeducedType())))
       return {};
     auto It = Deduced.find(FD);
     if (It != Deduced.end())
@@ -743,27 +889,49 @@ private:
   /// Each argument against its parameter's declared dimension.
   template <typename CallT> void checkArguments(const CallT *C) {
     const FunctionDecl *FD = nullptr;
-    if constexpr (std::is_same_v<CallT, CXXConstructExpr>)
+    const FunctionProtoType *Proto = nullptr;
+    std::string Name;
+    if constexpr (std::is_same_v<CXXConstructExpr, CallT>) {
       FD = C->getConstructor();
-    else
+    } else {
       FD = C->getDirectCallee();
-    if (!FD)
+      if (!FD) {
+        // Through a pointer or a reference to a function: its parameter
+        // types, and the callee as written for a name.
+        QualType T = C->getCallee()->getType();
+        if (const auto *B =
+                dyn_cast<BinaryOperator>(C->getCallee()->IgnoreParens()))
+          if (B->isPtrMemOp()) // (o.*pm)(x): the member pointer's type
+            T = B->getRHS()->getType();
+        if (const auto *P = T->getAs<PointerType>())
+          T = P->getPointeeType();
+        else if (const auto *M = T->getAs<MemberPointerType>())
+          T = M->getPointeeType();
+        Proto = T->getAs<FunctionProtoType>();
+        Name = text(C->getCallee());
+      }
+    }
+    if (FD)
+      Name = FD->getNameAsString();
+    else if (!Proto)
       return;
+    unsigned NumParams = FD ? FD->getNumParams() : Proto->getNumParams();
     unsigned Skip = 0;
     // A member operator's first argument is the object itself.
-    if (isa<CXXOperatorCallExpr>(C) && isa<CXXMethodDecl>(FD))
+    if (isa<CXXOperatorCallExpr>(C) && isa_and_nonnull<CXXMethodDecl>(FD))
       Skip = 1;
     for (unsigned I = Skip; I < C->getNumArgs(); ++I) {
       unsigned P = I - Skip;
-      if (P >= FD->getNumParams())
+      if (P >= NumParams)
         break;
       const Expr *Arg = C->getArg(I);
       if (isa<CXXDefaultArgExpr>(Arg))
         continue;
-      if (std::optional<Declared> Target =
-              declared(FD->getParamDecl(P)->getType()))
+      QualType ParamType =
+          FD ? FD->getParamDecl(P)->getType() : Proto->getParamType(P);
+      if (std::optional<Declared> Target = declared(ParamType))
         checkValue(Arg, *Target, DiagID::err_dim_argument,
-                   {std::to_string(P + 1), FD->getNameAsString()});
+                   {std::to_string(P + 1), Name});
     }
   }
 
@@ -773,8 +941,30 @@ private:
 
   /// The expression as written, shortened.
   std::string text(const Expr *E) {
-    CharSourceRange R = CharSourceRange::getTokenRange(
-        SM.getFileLoc(E->getBeginLoc()), SM.getFileLoc(E->getEndLoc()));
+    // In a macro: the argument as written, or the innermost use of a macro
+    // that holds all of it.
+    CharSourceRange Range = CharSourceRange::getTokenRange(E->getSourceRange());
+    CharSourceRange R = Lexer::makeFileCharRange(Range, SM, AST.getLangOpts());
+    while (R.isInvalid() &&
+           (Range.getBegin().isMacroID() || Range.getEnd().isMacroID())) {
+      SourceLocation Begin = Range.getBegin(), End = Range.getEnd();
+      // Up one level: a macro argument to where it is written, a token of
+      // a macro's body to the use of the macro.
+      auto Up = [&](SourceLocation L, bool IsEnd) {
+        if (!L.isMacroID())
+          return L;
+        if (SM.isMacroArgExpansion(L))
+          return SM.getImmediateSpellingLoc(L);
+        CharSourceRange Use = SM.getImmediateExpansionRange(L);
+        return IsEnd ? Use.getEnd() : Use.getBegin();
+      };
+      Begin = Up(Begin, false);
+      End = Up(End, true);
+      Range = CharSourceRange::getTokenRange(Begin, End);
+      R = Lexer::makeFileCharRange(Range, SM, AST.getLangOpts());
+    }
+    if (R.isInvalid())
+      R = SM.getExpansionRange(E->getSourceRange());
     std::string S = Lexer::getSourceText(R, SM, AST.getLangOpts()).str();
     std::string Out;
     for (char C : S) {
@@ -793,14 +983,18 @@ private:
   /// expression as written: "'m * a' [MLT-2]".
   std::string describe(const DimInfo &I, const Expr *E) {
     std::string D = " [" + I.D.str() + "]";
-    if (I.Record && I.Record->getIdentifier())
-      return "'" + I.Record->getName().str() + "'" + D;
-    return "'" + text(E) + "'" + D;
+    std::vector<const Expr *> Wrappers;
+    const Expr *Value = peel(E, Wrappers);
+    const CXXRecordDecl *Type =
+        Value->getType().getNonReferenceType()->getAsCXXRecordDecl();
+    if (I.Record && Type && Type->getDefinition() == I.Record &&
+        (I.Record->getIdentifier() || I.Record->getTypedefNameForAnonDecl()))
+      return "'" + className(I.Record) + "'" + D;
+    return "'" + text(Value) + "'" + D;
   }
 
   std::string describeDeclared(const Declared &T) {
-    std::string Name =
-        T.Record && T.Record->getIdentifier() ? T.Record->getName().str() : "";
+    std::string Name = T.Record ? className(T.Record) : "(anonymous)";
     return "'" + Name + "' [" + T.D.str() + "]";
   }
 
@@ -821,9 +1015,10 @@ private:
   }
 
   void report(SourceLocation Loc, DiagID ID, llvm::ArrayRef<std::string> Args) {
-    SourceLocation FileLoc = SM.getFileLoc(Loc);
-    // A template instantiated many times reports its error once.
-    LastReported = Reported.insert(FileLoc.getRawEncoding()).second;
+    // A template instantiated many times reports its error once: the
+    // instantiations share its code's locations (each use of a macro has
+    // locations of its own).
+    LastReported = Reported.insert(Loc.getRawEncoding()).second;
     if (!LastReported)
       return;
     NotedThisTime.clear();
@@ -840,11 +1035,24 @@ private:
   }
   void note(const CXXRecordDecl *RD, const Dimension &D,
             const TypeAliasDecl *Alias) {
-    if (!LastReported || !RD->getIdentifier() ||
-        !NotedThisTime.insert(Alias).second)
+    if (!LastReported || !NotedThisTime.insert(Alias).second)
       return;
-    Ctx.report(DiagID::note_dim_declared, Alias->getLocation(),
-               {RD->getName().str(), D.str()});
+    const auto *Owner = dyn_cast<CXXRecordDecl>(Alias->getDeclContext());
+    if (Owner && Owner != RD)
+      Ctx.report(DiagID::note_dim_inherited, Alias->getLocation(),
+                 {className(RD), D.str(), className(Owner)});
+    else
+      Ctx.report(DiagID::note_dim_declared, Alias->getLocation(),
+                 {className(RD), D.str()});
+  }
+
+  /// The class's name, its typedef's for an unnamed one, or "(anonymous)".
+  static std::string className(const CXXRecordDecl *RD) {
+    if (RD->getIdentifier())
+      return RD->getName().str();
+    if (const TypedefNameDecl *TD = RD->getTypedefNameForAnonDecl())
+      return TD->getName().str();
+    return "(anonymous)";
   }
 
   AnalysisContext &Ctx;

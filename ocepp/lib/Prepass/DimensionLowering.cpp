@@ -6,6 +6,8 @@
 #include "ocepp/Dimension/Dimension.h"
 #include "ocepp/Prepass/Scopes.h"
 
+#include <cctype>
+#include <optional>
 #include <vector>
 
 namespace ocepp {
@@ -107,6 +109,65 @@ private:
     return true;
   }
 
+  /// The text from \p Begin to \p End (between the declaration's ':' at
+  /// token \p Colon and its end at token \p Semi), with the comments in it
+  /// blanked: they separate factors like blanks, at the same offsets.
+  std::string specText(unsigned Colon, unsigned Semi, unsigned Begin,
+                       unsigned End) const {
+    std::string Spec = Text.slice(Begin, End).str();
+    for (unsigned K = Colon + 1; K < Semi && K < Tokens.size(); ++K)
+      if (Tokens[K].isComment())
+        for (unsigned C = Tokens[K].Begin; C < Tokens[K].End; ++C)
+          if (Spec[C - Begin] != '\n')
+            Spec[C - Begin] = ' ';
+    return Spec;
+  }
+
+  /// The offset just past the last non-blank character of \p Spec before
+  /// \p End (0 if there is none).
+  static unsigned trimmedEnd(llvm::StringRef Spec, size_t End) {
+    llvm::StringRef Head = Spec.take_front(End).rtrim(" \t\r\n");
+    return static_cast<unsigned>(Head.size());
+  }
+
+  /// When \p Spec fails to parse (\p P) at a word that begins a line and
+  /// cannot be part of a dimension ('double value;', 'void f() {}'), and the
+  /// lines before it hold a valid dimension: the ';' was left out, and this
+  /// is the offset just past that dimension, where it belongs.
+  static std::optional<unsigned> missingSemiAt(llvm::StringRef Spec,
+                                               const DimensionParse &P) {
+    if (P.Value)
+      return std::nullopt;
+    size_t Failed = P.ErrorOffset;
+    llvm::StringRef Word = Spec.substr(Failed).take_while([](char C) {
+      return std::isalnum(static_cast<unsigned char>(C)) || C == '_';
+    });
+    if (Word.empty() ||
+        Word.find_first_not_of("MLTIKNJ0123456789") == llvm::StringRef::npos)
+      return std::nullopt; // factors ("L2", "M"): a malformed dimension
+    size_t LineStart = Failed;
+    while (LineStart > 0 &&
+           (Spec[LineStart - 1] == ' ' || Spec[LineStart - 1] == '\t'))
+      --LineStart;
+    if (LineStart == 0 ||
+        (Spec[LineStart - 1] != '\n' && Spec[LineStart - 1] != '\r'))
+      return std::nullopt;
+    unsigned End = trimmedEnd(Spec, LineStart);
+    if (End == 0 || !parseDimension(Spec.take_front(End)).Value)
+      return std::nullopt;
+    return End;
+  }
+
+  /// The last significant token after \p From and before \p Limit that ends
+  /// at or before offset \p At.
+  unsigned lastTokenBefore(unsigned From, unsigned At, unsigned Limit) const {
+    unsigned Last = From;
+    for (unsigned K = From; K < Limit && K < Tokens.size(); ++K)
+      if (!isTrivia(Tokens[K]) && Tokens[K].End <= At)
+        Last = K;
+    return Last;
+  }
+
   /// Lowers the declaration whose 'dimension' is at \p I (if it is one);
   /// returns the index of the last token it used.
   unsigned lowerDeclaration(unsigned I) {
@@ -123,8 +184,21 @@ private:
       if (Tokens[Semi].isPunct(Text, ';') || Tokens[Semi].isPunct(Text, '{') ||
           Tokens[Semi].isPunct(Text, '}'))
         break;
-    if (Semi >= Tokens.size() || !Tokens[Semi].isPunct(Text, ';')) {
-      unsigned At = Semi < Tokens.size() ? Tokens[Semi].Begin : File.size();
+    bool HasSemi = Semi < Tokens.size() && Tokens[Semi].isPunct(Text, ';');
+    unsigned SpecBegin = Tokens[Colon].End;
+    unsigned SpecEnd = Semi < Tokens.size() ? Tokens[Semi].Begin : File.size();
+    std::string Spec = specText(Colon, Semi, SpecBegin, SpecEnd);
+    DimensionParse P = parseDimension(Spec);
+    // A valid dimension followed by a line that does not continue it: the
+    // ';' is missing at the end of the dimension ("dimension: L" then the
+    // next member).
+    if (std::optional<unsigned> End = missingSemiAt(Spec, P)) {
+      Diags.report(DiagID::err_dim_missing_semi, &File, SpecBegin + *End);
+      return lastTokenBefore(Colon, SpecBegin + *End, Semi);
+    }
+    if (!HasSemi) {
+      unsigned At =
+          P.Value ? SpecBegin + trimmedEnd(Spec, Spec.size()) : SpecEnd;
       Diags.report(DiagID::err_dim_missing_semi, &File, At);
       return Semi < Tokens.size() ? Semi - 1 : Semi;
     }
@@ -132,9 +206,6 @@ private:
       Diags.report(DiagID::err_dim_outside_class, &File, Dim.Begin);
       return Semi;
     }
-    unsigned SpecBegin = Tokens[Colon].End;
-    DimensionParse P =
-        parseDimension(Text.slice(SpecBegin, Tokens[Semi].Begin));
     if (!P.Value) {
       Diags.report(DiagID::err_dim_malformed, &File, SpecBegin + P.ErrorOffset,
                    {P.Error});

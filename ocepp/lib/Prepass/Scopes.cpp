@@ -76,6 +76,12 @@ bool isClassHeadTail(llvm::StringRef Text, llvm::ArrayRef<Token> Tokens,
     if (T.Kind == TokenKind::Identifier) {
       if (S == "final" || S == "alignas")
         continue;
+      // Before the name, a word with a parenthesized group is an attribute
+      // or an attribute macro: __attribute__((packed)), __declspec(...),
+      // EXPORT(x). After the name it would be a function: "struct S f()".
+      if (!LastWasName && K + 1 < Tail.size() &&
+          Tokens[Tail[K + 1]].spelling(Text) == "(")
+        continue;
       if (LastWasName)
         return false; // "struct S s {...}": a variable
       LastWasName = true;
