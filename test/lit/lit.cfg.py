@@ -21,6 +21,8 @@ config.substitutions.append(("%cxx", config.cxx))
 config.substitutions.append(("%clangxx", config.clangxx))
 config.substitutions.append(("%python", config.python))
 config.substitutions.append(("%oce_include", config.oce_include))
+# The generated headers: oce/Version.h and the stdlib (oce/stdlib/*.h).
+config.substitutions.append(("%oce_build_include", config.oce_build_include))
 config.substitutions.append(("%eigen_include", config.eigen_include))
 config.substitutions.append(("%resource_dir", config.resource_dir))
 # Runs a command as an unprivileged user when the tests run as root (root

@@ -86,6 +86,8 @@ enum class MathRule {
   Equal,         ///< min, max, hypot, fmod, ...: equal arguments, kept
   Atan2,         ///< equal arguments, dimensionless result
   Dimensionless, ///< exp, log, sin, ...: dimensionless argument and result
+  Product,       ///< dot, cross: like a * b
+  Direction,     ///< unit_vector: any argument, dimensionless result
 };
 
 MathRule mathRule(const FunctionDecl *FD) {
@@ -104,6 +106,10 @@ MathRule mathRule(const FunctionDecl *FD) {
       .Cases("log2", "log1p", "sin", "cos", "tan", MathRule::Dimensionless)
       .Cases("asin", "acos", "atan", "sinh", "cosh", MathRule::Dimensionless)
       .Cases("tanh", "asinh", "acosh", "atanh", MathRule::Dimensionless)
+      // The vector functions of the runtime's Vector3 (thesis §7.2.2).
+      .Cases("dot", "cross", MathRule::Product)
+      .Cases("magnitude", "norm", MathRule::Keep)
+      .Case("unit_vector", MathRule::Direction)
       .Default(MathRule::None);
 }
 
@@ -565,7 +571,8 @@ private:
       if (Strict && (A.isKnown() != B.isKnown())) {
         const DimInfo &Dim = A.isKnown() ? A : B;
         const Expr *Other = A.isKnown() ? R : L;
-        if (!Dim.D.isDimensionless()) {
+        // Zero is zero in every unit: 'l > 0' is dimensionally sound.
+        if (!Dim.D.isDimensionless() && !isLiteralZero(Other)) {
           report(Other->getExprLoc(), DiagID::err_dim_unknown_operand,
                  {"'" + text(Other) + "'", describe(Dim, A.isKnown() ? L : R)});
           noteDeclared(Dim);
@@ -795,6 +802,18 @@ private:
     }
     case MathRule::Keep:
       return A;
+    case MathRule::Product: {
+      if (C->getNumArgs() < 2)
+        return {};
+      DimInfo B = eval(C->getArg(1));
+      if (B.K == DimInfo::Poisoned)
+        return B;
+      if (!A.isNumber() || !B.isNumber())
+        return {};
+      return named(A.D * B.D, C);
+    }
+    case MathRule::Direction:
+      return A.isNumber() ? DimInfo::known(Dimension()) : DimInfo();
     case MathRule::Equal:
     case MathRule::Atan2: {
       if (C->getNumArgs() >= 2) {
@@ -828,6 +847,17 @@ private:
       break;
     }
     return {};
+  }
+
+  static bool isLiteralZero(const Expr *E) {
+    E = E->IgnoreParenImpCasts();
+    if (const auto *I = dyn_cast<IntegerLiteral>(E))
+      return I->getValue() == 0;
+    if (const auto *F = dyn_cast<FloatingLiteral>(E))
+      return F->getValue().isZero();
+    if (const auto *C = dyn_cast<CXXConstructExpr>(E))
+      return C->getNumArgs() == 1 && isLiteralZero(C->getArg(0));
+    return false;
   }
 
   std::optional<Rational> constantExponent(const Expr *E) {
