@@ -68,3 +68,9 @@ add_custom_target(bench-ocepp-dimensions
   DEPENDS ocepp oce_stdlib_headers ${CMAKE_CURRENT_BINARY_DIR}/dimensioned_2000.oce
   USES_TERMINAL
   COMMENT "ocepp on 2,000 dimensioned lines vs clang++-16 -fsyntax-only on its output")
+
+# Layer 4's linear systems: dense LU against sparse LU as n grows.
+if(benchmark_FOUND)
+  add_executable(oce_linear_solve_bench numerics/LinearSolveBench.cpp)
+  target_link_libraries(oce_linear_solve_bench PRIVATE OCE::runtime benchmark::benchmark)
+endif()

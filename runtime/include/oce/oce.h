@@ -12,6 +12,8 @@
 #include "oce/core/Error.h"
 #include "oce/core/Object.h"
 #include "oce/core/StateArchive.h"
+#include "oce/generic/LinearSystem.h"
 #include "oce/numerical/Libraries.h"
+#include "oce/structuring/Vector3.h"
 
 #endif // OCE_OCE_H
