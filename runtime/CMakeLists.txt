@@ -9,6 +9,7 @@ add_library(oce_runtime
   src/core/StateArchive.cpp
   src/generic/LinearSystem.cpp
   src/numerical/Libraries.cpp
+  src/structuring/Rotation.cpp
 )
 add_library(OCE::runtime ALIAS oce_runtime)
 set_target_properties(oce_runtime PROPERTIES EXPORT_NAME runtime

@@ -3,7 +3,8 @@ add_executable(oce_runtime_tests
   runtime/ObjectTest.cpp
   runtime/StateArchiveTest.cpp
   runtime/LibrariesTest.cpp
-  runtime/LinearSystemTest.cpp)
+  runtime/LinearSystemTest.cpp
+  runtime/RotationTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 

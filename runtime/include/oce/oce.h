@@ -14,6 +14,7 @@
 #include "oce/core/StateArchive.h"
 #include "oce/generic/LinearSystem.h"
 #include "oce/numerical/Libraries.h"
+#include "oce/structuring/Rotation.h"
 #include "oce/structuring/Vector3.h"
 
 #endif // OCE_OCE_H
