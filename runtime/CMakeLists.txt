@@ -8,6 +8,7 @@ add_library(oce_runtime
   src/core/Object.cpp
   src/core/StateArchive.cpp
   src/generic/LinearSystem.cpp
+  src/generic/Ode.cpp
   src/numerical/Libraries.cpp
   src/structuring/Rotation.cpp
 )
@@ -24,7 +25,8 @@ target_link_libraries(oce_runtime PUBLIC
   Ceres::ceres
   SUNDIALS::generic_shared SUNDIALS::cvode_shared SUNDIALS::arkode_shared
   SUNDIALS::kinsol_shared
-  SUNDIALS::nvecserial_shared)
+  SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)
 
 install(TARGETS oce_runtime EXPORT OCETargets

@@ -4,7 +4,8 @@ add_executable(oce_runtime_tests
   runtime/StateArchiveTest.cpp
   runtime/LibrariesTest.cpp
   runtime/LinearSystemTest.cpp
-  runtime/RotationTest.cpp)
+  runtime/RotationTest.cpp
+  runtime/OdeTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 

@@ -13,6 +13,7 @@
 #include "oce/core/Object.h"
 #include "oce/core/StateArchive.h"
 #include "oce/generic/LinearSystem.h"
+#include "oce/generic/Ode.h"
 #include "oce/numerical/Libraries.h"
 #include "oce/structuring/Rotation.h"
 #include "oce/structuring/Vector3.h"

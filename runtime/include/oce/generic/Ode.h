@@ -1,0 +1,128 @@
+//===- oce/generic/Ode.h - GenericOde: ODEs on SUNDIALS ---------*- C++ -*-===//
+//
+// Layer 4 (thesis §7.2.2, "Interface to Ordinary Differential Equations"):
+//
+//   GenericOde ode(n, x0, f, tol);   // y' = f(x, y), Adams by default
+//   ode.solve(x, y);                 // y at x0 in, y at x out; again to any
+//                                    // later x
+//
+// Methods: Adams (the thesis's default; CVODE's Adams-Moulton with a
+// fixed-point iteration), BDF (Gear's method: CVODE's BDF with Newton and a
+// dense direct solver, for stiff problems), a fifth-order Runge-Kutta
+// (ARKODE's explicit Dormand-Prince 5(4)), and Euler only when named.
+// Dense output between steps (value(x) inside the last step), root finding
+// on the integrator's own interpolant (for the event engine), and the
+// integrator's statistics.
+//
+//===----------------------------------------------------------------------===//
+#ifndef OCE_GENERIC_ODE_H
+#define OCE_GENERIC_ODE_H
+
+#include "oce/core/Error.h"
+#include "oce/core/Object.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace oce {
+
+enum class OdeMethod {
+  Adams,       ///< variable order 1-12 Adams-Moulton (non-stiff; default)
+  BDF,         ///< variable order 1-5 backward differences (Gear; stiff)
+  RungeKutta5, ///< explicit Dormand-Prince 5(4) with error control
+  Euler,       ///< forward Euler (ARKODE table), fixed steps: only if named
+};
+
+const char *methodName(OdeMethod M);
+
+/// y' = f(x, y): writes f into dydx (sized n).
+using OdeFunction = std::function<void(double X, const Eigen::VectorXd &Y,
+                                       Eigen::VectorXd &DyDx)>;
+/// Root functions g_i(x, y), written into G (sized as declared).
+using OdeRootFunction =
+    std::function<void(double X, const Eigen::VectorXd &Y, Eigen::VectorXd &G)>;
+
+struct OdeStatistics {
+  long Steps = 0;
+  long RhsEvaluations = 0;
+  long JacobianEvaluations = 0; ///< BDF only
+  long ErrorTestFailures = 0;
+  double LastStep = 0;
+};
+
+/// An integrator failure: the method, where, and what to try.
+class OdeError : public Error {
+public:
+  using Error::Error;
+};
+
+class GenericOde : public OCE_Object {
+public:
+  /// The thesis's constructor: n equations from x0, relative and absolute
+  /// tolerance tol, Adams.
+  GenericOde(int N, double X0, OdeFunction F, double Tol);
+  GenericOde(OdeMethod Method, int N, double X0, OdeFunction F, double Tol);
+  ~GenericOde() override;
+  GenericOde(const GenericOde &) = delete;
+  GenericOde &operator=(const GenericOde &) = delete;
+
+  /// Per-component absolute tolerances (relative tolerance RTol).
+  void setTolerances(double RTol, const Eigen::VectorXd &ATol);
+  /// The fixed step of Euler (default (x - x0) / 1000 of the first solve).
+  void setEulerStep(double H) { EulerStep = H; }
+  /// Root functions to locate while solving (see solve()).
+  void setRootFunction(int Count, OdeRootFunction G);
+
+  /// Integrates to X and writes y(X) into Y. On the first call Y holds
+  /// y(x0); afterwards, a Y that differs from the last answer restarts the
+  /// integration from it (a reset after an event). With root functions,
+  /// stops early at the first root: returns true and X becomes the root.
+  bool solve(double &X, Eigen::VectorXd &Y);
+  /// For the thesis's form ode.solve(x, y) with x by value.
+  void solveTo(double X, Eigen::VectorXd &Y) {
+    double At = X;
+    solve(At, Y);
+  }
+
+  /// y at X inside the last step (dense output, no new steps).
+  Eigen::VectorXd value(double X) const;
+  /// Which root functions vanished at the last stop (+1 rising, -1 falling).
+  const std::vector<int> &rootsFound() const { return Roots; }
+
+  OdeMethod method() const { return Method; }
+  double x() const { return CurrentX; }
+  /// y at x(): the last answer (or the restored state).
+  const Eigen::VectorXd &state() const { return LastY; }
+  int size() const { return N; }
+  OdeStatistics statistics() const;
+
+  std::string typeName() const override { return "GenericOde"; }
+  void save(StateArchive &Out) const override;
+  void restore(StateArchive &In) override;
+
+  struct Impl;
+
+private:
+  void start(const Eigen::VectorXd &Y0);
+
+  OdeMethod Method;
+  int N;
+  double X0, CurrentX;
+  OdeFunction F;
+  double RTol;
+  Eigen::VectorXd ATol;
+  double EulerStep = 0;
+  int RootCount = 0;
+  OdeRootFunction G;
+  std::vector<int> Roots;
+  Eigen::VectorXd LastY;
+  std::unique_ptr<Impl> P;
+};
+
+} // namespace oce
+
+#endif // OCE_GENERIC_ODE_H

@@ -1,0 +1,333 @@
+//===- Ode.cpp - GenericOde: ODEs on SUNDIALS -----------------------------===//
+//
+// CVODE integrates Adams and BDF, ARKODE's ERKStep the explicit Runge-Kutta
+// methods. Both keep their own state vector; this file adapts the callbacks,
+// turns return flags into OdeErrors with a suggestion, and reads the
+// statistics.
+//
+//===----------------------------------------------------------------------===//
+
+#include "oce/generic/Ode.h"
+
+#include <arkode/arkode_butcher.h>
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace oce {
+
+const char *methodName(OdeMethod M) {
+  switch (M) {
+  case OdeMethod::Adams:
+    return "Adams";
+  case OdeMethod::BDF:
+    return "BDF";
+  case OdeMethod::RungeKutta5:
+    return "RungeKutta5";
+  case OdeMethod::Euler:
+    return "Euler";
+  }
+  return "unknown";
+}
+
+struct GenericOde::Impl {
+  SUNContext Ctx = nullptr;
+  N_Vector Y = nullptr, ATol = nullptr, Dky = nullptr;
+  void *Mem = nullptr; ///< CVODE or ERKStep memory
+  bool Cvode = true;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;
+  ARKodeButcherTable Table = nullptr;
+  std::string LastMessage; ///< from the error handler
+  const OdeFunction *Fn = nullptr;
+  const OdeRootFunction *Gn = nullptr;
+  int RootCount = 0;
+  Eigen::VectorXd YIn, DyDx, GOut;
+
+  ~Impl() {
+    if (Mem) {
+      if (Cvode)
+        CVodeFree(&Mem);
+      else
+        ERKStepFree(&Mem);
+    }
+    if (Table)
+      ARKodeButcherTable_Free(Table);
+    if (NLS)
+      SUNNonlinSolFree(NLS);
+    if (LS)
+      SUNLinSolFree(LS);
+    if (A)
+      SUNMatDestroy(A);
+    for (N_Vector V : {Y, ATol, Dky})
+      if (V)
+        N_VDestroy(V);
+    if (Ctx)
+      SUNContext_Free(&Ctx);
+  }
+};
+
+namespace {
+
+Eigen::Map<Eigen::VectorXd> view(N_Vector V) {
+  return Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(V),
+                                     N_VGetLength_Serial(V));
+}
+
+int rhs(realtype X, N_Vector Y, N_Vector YDot, void *Data) {
+  auto *P = static_cast<GenericOde::Impl *>(Data);
+  P->YIn = view(Y);
+  P->DyDx.setZero(P->YIn.size());
+  (*P->Fn)(X, P->YIn, P->DyDx);
+  if (P->DyDx.size() != P->YIn.size())
+    return -1; // an unrecoverable error: f resized its output
+  view(YDot) = P->DyDx;
+  return P->DyDx.allFinite() ? 0 : 1; // 1: recoverable, CVODE retries
+}
+
+int roots(realtype X, N_Vector Y, realtype *G, void *Data) {
+  auto *P = static_cast<GenericOde::Impl *>(Data);
+  P->YIn = view(Y);
+  P->GOut.setZero(P->RootCount);
+  (*P->Gn)(X, P->YIn, P->GOut);
+  if (P->GOut.size() != P->RootCount)
+    return -1;
+  for (Eigen::Index I = 0; I < P->GOut.size(); ++I)
+    G[I] = P->GOut[I];
+  return 0;
+}
+
+void handler(int, const char *, const char *Function, char *Msg, void *Data) {
+  auto *P = static_cast<GenericOde::Impl *>(Data);
+  P->LastMessage = std::string(Function) + ": " + Msg;
+}
+
+std::string suggestion(OdeMethod M, int Flag) {
+  if (Flag == CV_TOO_MUCH_WORK && M != OdeMethod::BDF)
+    return "; the problem may be stiff: try OdeMethod::BDF";
+  if (Flag == CV_TOO_MUCH_WORK)
+    return "; raise the tolerance or check f for a singularity";
+  if (Flag == CV_TOO_MUCH_ACC)
+    return "; the tolerance is below what double precision allows: raise it";
+  if (Flag == CV_ERR_FAILURE || Flag == CV_CONV_FAILURE)
+    return M == OdeMethod::BDF ? "; check f and its Jacobian near this time"
+                               : "; the problem may be stiff: try "
+                                 "OdeMethod::BDF";
+  if (Flag == CV_RHSFUNC_FAIL || Flag == CV_REPTD_RHSFUNC_ERR ||
+      Flag == CV_UNREC_RHSFUNC_ERR || Flag == CV_FIRST_RHSFUNC_ERR)
+    return "; f returned NaN or Inf, or resized its output";
+  return "";
+}
+
+} // namespace
+
+GenericOde::GenericOde(int N, double X0, OdeFunction F, double Tol)
+    : GenericOde(OdeMethod::Adams, N, X0, std::move(F), Tol) {}
+
+GenericOde::GenericOde(OdeMethod Method, int N, double X0, OdeFunction F,
+                       double Tol)
+    : Method(Method), N(N), X0(X0), CurrentX(X0), F(std::move(F)), RTol(Tol),
+      ATol(Eigen::VectorXd::Constant(N > 0 ? N : 0, Tol)) {
+  if (N <= 0)
+    throw OdeError("GenericOde: the number of equations must be positive, "
+                   "not " +
+                   std::to_string(N));
+  if (!(Tol > 0) || !std::isfinite(Tol))
+    throw OdeError("GenericOde: the tolerance must be positive and finite");
+  if (!std::isfinite(X0))
+    throw OdeError("GenericOde: the start must be finite");
+  if (!this->F)
+    throw OdeError("GenericOde: no derivative function");
+}
+
+GenericOde::~GenericOde() = default;
+
+void GenericOde::setTolerances(double R, const Eigen::VectorXd &A) {
+  if (A.size() != N || !(R > 0) || !(A.array() > 0).all())
+    throw OdeError("GenericOde::setTolerances: a positive relative "
+                   "tolerance and " +
+                   std::to_string(N) + " positive absolute ones");
+  RTol = R;
+  ATol = A;
+  P.reset(); // takes effect at the next solve, from the current state
+}
+
+void GenericOde::setRootFunction(int Count, OdeRootFunction RootFn) {
+  RootCount = Count;
+  G = std::move(RootFn);
+  P.reset();
+}
+
+void GenericOde::start(const Eigen::VectorXd &Y0) {
+  P = std::make_unique<Impl>();
+  P->Fn = &F;
+  P->Gn = &G;
+  P->RootCount = RootCount;
+  if (SUNContext_Create(nullptr, &P->Ctx) != 0)
+    throw OdeError("GenericOde: SUNDIALS could not create its context");
+  P->Y = N_VNew_Serial(N, P->Ctx);
+  P->ATol = N_VNew_Serial(N, P->Ctx);
+  P->Dky = N_VNew_Serial(N, P->Ctx);
+  view(P->Y) = Y0;
+  view(P->ATol) = ATol;
+  P->Cvode = Method == OdeMethod::Adams || Method == OdeMethod::BDF;
+  int Flag = 0;
+  if (P->Cvode) {
+    P->Mem = CVodeCreate(Method == OdeMethod::BDF ? CV_BDF : CV_ADAMS, P->Ctx);
+    Flag |= CVodeInit(P->Mem, rhs, CurrentX, P->Y);
+    Flag |= CVodeSetUserData(P->Mem, P.get());
+    Flag |= CVodeSetErrHandlerFn(P->Mem, handler, P.get());
+    Flag |= CVodeSVtolerances(P->Mem, RTol, P->ATol);
+    Flag |= CVodeSetMaxNumSteps(P->Mem, 100000);
+    if (Method == OdeMethod::BDF) {
+      P->A = SUNDenseMatrix(N, N, P->Ctx);
+      P->LS = SUNLinSol_Dense(P->Y, P->A, P->Ctx);
+      Flag |= CVodeSetLinearSolver(P->Mem, P->LS, P->A);
+    } else {
+      P->NLS = SUNNonlinSol_FixedPoint(P->Y, 0, P->Ctx);
+      Flag |= CVodeSetNonlinearSolver(P->Mem, P->NLS);
+    }
+    if (RootCount > 0)
+      Flag |= CVodeRootInit(P->Mem, RootCount, roots);
+  } else {
+    P->Mem = ERKStepCreate(rhs, CurrentX, P->Y, P->Ctx);
+    Flag |= ERKStepSetUserData(P->Mem, P.get());
+    Flag |= ERKStepSetErrHandlerFn(P->Mem, handler, P.get());
+    Flag |= ERKStepSetMaxNumSteps(P->Mem, 100000);
+    if (Method == OdeMethod::RungeKutta5) {
+      Flag |= ERKStepSVtolerances(P->Mem, RTol, P->ATol);
+      Flag |= ERKStepSetTableNum(P->Mem, ARKODE_DORMAND_PRINCE_7_4_5);
+    } else {
+      realtype C[1] = {0}, A[1] = {0}, B[1] = {1};
+      P->Table = ARKodeButcherTable_Create(1, 1, 0, C, A, B, nullptr);
+      Flag |= ERKStepSetTable(P->Mem, P->Table);
+      Flag |= ERKStepSetFixedStep(P->Mem, EulerStep);
+      Flag |= ERKStepSetMaxNumSteps(P->Mem, -1); // fixed steps: no limit
+    }
+    if (RootCount > 0)
+      Flag |= ERKStepRootInit(P->Mem, RootCount, roots);
+  }
+  if (!P->Mem || Flag != 0)
+    throw OdeError(std::string("GenericOde: could not set up ") +
+                   methodName(Method) + " (" + P->LastMessage + ")");
+}
+
+bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
+  if (Y.size() != N)
+    throw OdeError("GenericOde::solve: y has " + std::to_string(Y.size()) +
+                   " components, the system " + std::to_string(N));
+  if (!std::isfinite(X) || X < CurrentX)
+    throw OdeError("GenericOde::solve: x = " + std::to_string(X) +
+                   " is before the current x = " + std::to_string(CurrentX) +
+                   " (integration goes forward)");
+  if (!Y.allFinite())
+    throw OdeError("GenericOde::solve: y holds NaN or Inf at x = " +
+                   std::to_string(CurrentX));
+  if (Method == OdeMethod::Euler && EulerStep <= 0)
+    EulerStep = (X - CurrentX) / 1000.0;
+  if (!P) {
+    start(Y);
+  } else if (Y != LastY) {
+    view(P->Y) = Y; // a reset: restart the multistep history from it
+    int Flag = P->Cvode ? CVodeReInit(P->Mem, CurrentX, P->Y)
+                        : ERKStepReInit(P->Mem, rhs, CurrentX, P->Y);
+    if (Flag != 0)
+      throw OdeError("GenericOde: could not restart (" + P->LastMessage + ")");
+  }
+  Roots.assign(static_cast<size_t>(RootCount), 0);
+  if (X == CurrentX) {
+    LastY = Y;
+    return false;
+  }
+  realtype Reached = CurrentX;
+  int Flag = P->Cvode ? CVode(P->Mem, X, P->Y, &Reached, CV_NORMAL)
+                      : ERKStepEvolve(P->Mem, X, P->Y, &Reached, ARK_NORMAL);
+  if (Flag < 0) {
+    double H = 0;
+    if (P->Cvode)
+      CVodeGetLastStep(P->Mem, &H);
+    else
+      ERKStepGetLastStep(P->Mem, &H);
+    std::ostringstream S;
+    S << "GenericOde (" << methodName(Method) << ") failed at x = " << Reached
+      << " on its way to " << X << ", last step " << H << ": ";
+    if (char *Name = P->Cvode ? CVodeGetReturnFlagName(Flag)
+                              : ERKStepGetReturnFlagName(Flag)) {
+      S << Name;
+      std::free(Name);
+    }
+    if (!P->LastMessage.empty())
+      S << " (" << P->LastMessage << ")";
+    S << suggestion(Method, Flag);
+    throw OdeError(S.str());
+  }
+  CurrentX = Reached;
+  Y = view(P->Y);
+  LastY = Y;
+  bool Root = Flag == CV_ROOT_RETURN || Flag == ARK_ROOT_RETURN;
+  if (Root) {
+    if (P->Cvode)
+      CVodeGetRootInfo(P->Mem, Roots.data());
+    else
+      ERKStepGetRootInfo(P->Mem, Roots.data());
+    X = Reached;
+  }
+  return Root;
+}
+
+Eigen::VectorXd GenericOde::value(double X) const {
+  if (!P)
+    throw OdeError("GenericOde::value: nothing integrated yet");
+  int Flag = P->Cvode ? CVodeGetDky(P->Mem, X, 0, P->Dky)
+                      : ERKStepGetDky(P->Mem, X, 0, P->Dky);
+  if (Flag != 0)
+    throw OdeError("GenericOde::value: x = " + std::to_string(X) +
+                   " is outside the last step (dense output covers only it)");
+  return view(P->Dky);
+}
+
+OdeStatistics GenericOde::statistics() const {
+  OdeStatistics S;
+  if (!P)
+    return S;
+  if (P->Cvode) {
+    CVodeGetNumSteps(P->Mem, &S.Steps);
+    CVodeGetNumRhsEvals(P->Mem, &S.RhsEvaluations);
+    CVodeGetNumErrTestFails(P->Mem, &S.ErrorTestFailures);
+    CVodeGetLastStep(P->Mem, &S.LastStep);
+    if (Method == OdeMethod::BDF)
+      CVodeGetNumJacEvals(P->Mem, &S.JacobianEvaluations);
+  } else {
+    ERKStepGetNumSteps(P->Mem, &S.Steps);
+    ERKStepGetNumRhsEvals(P->Mem, &S.RhsEvaluations);
+    ERKStepGetNumErrTestFails(P->Mem, &S.ErrorTestFailures);
+    ERKStepGetLastStep(P->Mem, &S.LastStep);
+  }
+  return S;
+}
+
+void GenericOde::save(StateArchive &Out) const {
+  Out.write(CurrentX);
+  std::vector<double> Y(LastY.data(), LastY.data() + LastY.size());
+  Out.write(Y);
+}
+
+void GenericOde::restore(StateArchive &In) {
+  CurrentX = In.readReal();
+  std::vector<double> Y = In.readReals();
+  LastY = Eigen::Map<Eigen::VectorXd>(Y.data(),
+                                      static_cast<Eigen::Index>(Y.size()));
+  P.reset(); // the next solve starts afresh from the restored state
+}
+
+} // namespace oce

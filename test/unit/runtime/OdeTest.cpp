@@ -1,0 +1,193 @@
+//===- OdeTest.cpp - GenericOde against analytic and published answers ----===//
+
+#include "oce/generic/Ode.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using Eigen::VectorXd;
+using oce::GenericOde;
+using oce::OdeMethod;
+
+void decay(double, const VectorXd &Y, VectorXd &D) { D = -Y; }
+void oscillator(double, const VectorXd &Y, VectorXd &D) {
+  D.resize(2);
+  D << Y(1), -Y(0);
+}
+
+TEST(GenericOde, ThesisInterfaceDefaultsToAdams) {
+  GenericOde Ode(1, 0.0, decay, 1e-8);
+  EXPECT_EQ(Ode.method(), OdeMethod::Adams);
+  VectorXd Y(1);
+  Y << 1.0;
+  Ode.solveTo(1.0, Y);
+  EXPECT_NEAR(Y(0), std::exp(-1.0), 1e-7);
+  Ode.solveTo(3.0, Y); // on to any later x
+  EXPECT_NEAR(Y(0), std::exp(-3.0), 1e-7);
+  EXPECT_DOUBLE_EQ(Ode.x(), 3.0);
+  oce::OdeStatistics S = Ode.statistics();
+  EXPECT_GT(S.Steps, 10);
+  EXPECT_GE(S.RhsEvaluations, S.Steps);
+}
+
+TEST(GenericOde, EveryMethodSolvesTheOscillator) {
+  for (OdeMethod M : {OdeMethod::Adams, OdeMethod::BDF, OdeMethod::RungeKutta5,
+                      OdeMethod::Euler}) {
+    GenericOde Ode(M, 2, 0.0, oscillator, 1e-9);
+    if (M == OdeMethod::Euler)
+      Ode.setEulerStep(1e-5);
+    VectorXd Y(2);
+    Y << 1.0, 0.0;
+    Ode.solveTo(2.0, Y);
+    double Tol = M == OdeMethod::Euler ? 1e-4 : 1e-6;
+    EXPECT_NEAR(Y(0), std::cos(2.0), Tol) << oce::methodName(M);
+    EXPECT_NEAR(Y(1), -std::sin(2.0), Tol) << oce::methodName(M);
+  }
+}
+
+TEST(GenericOde, DenseOutputInsideTheLastStep) {
+  GenericOde Ode(OdeMethod::RungeKutta5, 2, 0.0, oscillator, 1e-10);
+  VectorXd Y(2);
+  Y << 1.0, 0.0;
+  Ode.solveTo(1.0, Y);
+  double H = Ode.statistics().LastStep;
+  ASSERT_GT(H, 0);
+  double Inside = 1.0 - 0.5 * H;
+  VectorXd Z = Ode.value(Inside);
+  EXPECT_NEAR(Z(0), std::cos(Inside), 1e-8);
+  EXPECT_THROW(Ode.value(0.0), oce::OdeError); // long before the last step
+}
+
+TEST(GenericOde, RootsAreLocatedOnTheInterpolant) {
+  // cos t falls through zero at pi/2 and rises at 3 pi/2.
+  for (OdeMethod M : {OdeMethod::Adams, OdeMethod::RungeKutta5}) {
+    GenericOde Ode(M, 2, 0.0, oscillator, 1e-10);
+    Ode.setRootFunction(1, [](double, const VectorXd &Y, VectorXd &G) {
+      G.resize(1);
+      G << Y(0);
+    });
+    VectorXd Y(2);
+    Y << 1.0, 0.0;
+    double X = 10.0;
+    ASSERT_TRUE(Ode.solve(X, Y)) << oce::methodName(M);
+    EXPECT_NEAR(X, M_PI / 2, 1e-8) << oce::methodName(M);
+    EXPECT_EQ(Ode.rootsFound()[0], -1);
+    X = 10.0;
+    ASSERT_TRUE(Ode.solve(X, Y));
+    EXPECT_NEAR(X, 3 * M_PI / 2, 1e-8);
+    EXPECT_EQ(Ode.rootsFound()[0], 1);
+  }
+}
+
+TEST(GenericOde, ChangingYRestartsFromIt) {
+  GenericOde Ode(1, 0.0, decay, 1e-9);
+  VectorXd Y(1);
+  Y << 1.0;
+  Ode.solveTo(1.0, Y);
+  Y << 2.0; // a reset, as after an event
+  Ode.solveTo(2.0, Y);
+  EXPECT_NEAR(Y(0), 2.0 * std::exp(-1.0), 1e-7);
+}
+
+TEST(GenericOde, SaveAndRestore) {
+  GenericOde Ode(1, 0.0, decay, 1e-9);
+  VectorXd Y(1);
+  Y << 1.0;
+  Ode.solveTo(1.0, Y);
+  oce::StateArchive At1 = Ode.snapshot();
+  Ode.solveTo(5.0, Y);
+  Ode.rollback(At1);
+  EXPECT_DOUBLE_EQ(Ode.x(), 1.0);
+  Y = Ode.state();
+  Ode.solveTo(2.0, Y);
+  EXPECT_NEAR(Y(0), std::exp(-2.0), 1e-7);
+}
+
+// The stiff Robertson kinetics problem, as in SUNDIALS' cvRoberts_dns
+// example (same tolerances); the values are the ones in its shipped output
+// (cvRoberts_dns.out), which CVODE's own run printed to 7 digits.
+void robertson(double, const VectorXd &Y, VectorXd &D) {
+  D.resize(3);
+  D(0) = -0.04 * Y(0) + 1e4 * Y(1) * Y(2);
+  D(2) = 3e7 * Y(1) * Y(1);
+  D(1) = -D(0) - D(2);
+}
+
+TEST(GenericOde, StiffRobertsonWithBDFMatchesSundialsExample) {
+  GenericOde Ode(OdeMethod::BDF, 3, 0.0, robertson, 1e-4);
+  VectorXd ATol(3);
+  ATol << 1e-8, 1e-14, 1e-6;
+  Ode.setTolerances(1e-4, ATol);
+  VectorXd Y(3);
+  Y << 1.0, 0.0, 0.0;
+  struct Row {
+    double T, Y1, Y2, Y3;
+  } Expected[] = {
+      {4.0e-1, 9.851641e-01, 3.386242e-05, 1.480205e-02},
+      {4.0e+1, 7.158017e-01, 9.185037e-06, 2.841892e-01},
+      {4.0e+4, 3.898902e-02, 1.622006e-07, 9.610108e-01},
+      {4.0e+6, 5.168093e-04, 2.068293e-09, 9.994832e-01},
+      {4.0e+10, 6.934511e-08, 2.773804e-13, 9.999999e-01},
+  };
+  for (const Row &R : Expected) {
+    Ode.solveTo(R.T, Y);
+    // Both runs solve with rtol 1e-4, ours with CVODE's difference-quotient
+    // Jacobian and the example with an analytic one, so their steps differ:
+    // they agree to within ten times the tolerances asked for (the global
+    // error of either): 10 rtol relative plus 10 atol.
+    EXPECT_NEAR(Y(0), R.Y1, 1e-3 * R.Y1 + 1e-7) << "t = " << R.T;
+    EXPECT_NEAR(Y(1), R.Y2, 1e-3 * R.Y2 + 1e-13) << "t = " << R.T;
+    EXPECT_NEAR(Y(2), R.Y3, 1e-3 * R.Y3 + 1e-5) << "t = " << R.T;
+  }
+  oce::OdeStatistics S = Ode.statistics();
+  EXPECT_GT(S.JacobianEvaluations, 0);
+  EXPECT_LT(S.Steps, 2000); // the example took 542
+}
+
+TEST(GenericOde, FailuresSayWhereAndWhatToTry) {
+  // Robertson with the non-stiff method runs out of steps; the error names
+  // the method and the time and suggests BDF.
+  GenericOde Ode(OdeMethod::Adams, 3, 0.0, robertson, 1e-6);
+  VectorXd Y(3);
+  Y << 1.0, 0.0, 0.0;
+  try {
+    Ode.solveTo(4.0e10, Y);
+    FAIL() << "expected an OdeError";
+  } catch (const oce::OdeError &E) {
+    std::string What = E.what();
+    EXPECT_NE(What.find("GenericOde (Adams) failed at x = "), std::string::npos)
+        << What;
+    EXPECT_NE(What.find("try OdeMethod::BDF"), std::string::npos) << What;
+  }
+}
+
+TEST(GenericOde, BadInputIsAnError) {
+  EXPECT_THROW(GenericOde(0, 0.0, decay, 1e-6), oce::OdeError);
+  EXPECT_THROW(GenericOde(1, 0.0, decay, 0.0), oce::OdeError);
+  EXPECT_THROW(GenericOde(1, 0.0, nullptr, 1e-6), oce::OdeError);
+  GenericOde Ode(1, 1.0, decay, 1e-6);
+  VectorXd Y(1);
+  Y << 1.0;
+  EXPECT_THROW(Ode.solveTo(0.0, Y), oce::OdeError); // backwards
+  VectorXd Wrong(2);
+  EXPECT_THROW(Ode.solveTo(2.0, Wrong), oce::OdeError);
+  Y << NAN;
+  EXPECT_THROW(Ode.solveTo(2.0, Y), oce::OdeError);
+  // f that produces NaN: the integrator gives up and says so.
+  GenericOde Bad(
+      1, 0.0, [](double, const VectorXd &, VectorXd &D) { D << NAN; }, 1e-6);
+  VectorXd One = VectorXd::Ones(1);
+  try {
+    Bad.solveTo(1.0, One);
+    FAIL();
+  } catch (const oce::OdeError &E) {
+    EXPECT_NE(std::string(E.what()).find("f returned NaN or Inf"),
+              std::string::npos)
+        << E.what();
+  }
+}
+
+} // namespace
