@@ -74,3 +74,8 @@ if(benchmark_FOUND)
   add_executable(oce_linear_solve_bench numerics/LinearSolveBench.cpp)
   target_link_libraries(oce_linear_solve_bench PRIVATE OCE::runtime benchmark::benchmark)
 endif()
+# GenericOde against CVODE called directly (same problem, same settings).
+if(benchmark_FOUND)
+  add_executable(oce_ode_bench numerics/OdeBench.cpp)
+  target_link_libraries(oce_ode_bench PRIVATE OCE::runtime benchmark::benchmark)
+endif()
