@@ -21,12 +21,15 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace oce {
 
 const char *methodName(OdeMethod M) {
   switch (M) {
+  case OdeMethod::Automatic:
+    return "Automatic";
   case OdeMethod::Adams:
     return "Adams";
   case OdeMethod::BDF:
@@ -136,7 +139,10 @@ GenericOde::GenericOde(int N, double X0, OdeFunction F, double Tol)
 
 GenericOde::GenericOde(OdeMethod Method, int N, double X0, OdeFunction F,
                        double Tol)
-    : Method(Method), N(N), X0(X0), CurrentX(X0), F(std::move(F)), RTol(Tol),
+    : Method(Method),
+      Active(Method == OdeMethod::Automatic ? OdeMethod::Adams : Method),
+      SwitchX(std::numeric_limits<double>::quiet_NaN()), N(N), X0(X0),
+      CurrentX(X0), F(std::move(F)), RTol(Tol),
       ATol(Eigen::VectorXd::Constant(N > 0 ? N : 0, Tol)) {
   if (N <= 0)
     throw OdeError("GenericOde: the number of equations must be positive, "
@@ -180,16 +186,16 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
   P->Dky = N_VNew_Serial(N, P->Ctx);
   view(P->Y) = Y0;
   view(P->ATol) = ATol;
-  P->Cvode = Method == OdeMethod::Adams || Method == OdeMethod::BDF;
+  P->Cvode = Active == OdeMethod::Adams || Active == OdeMethod::BDF;
   int Flag = 0;
   if (P->Cvode) {
-    P->Mem = CVodeCreate(Method == OdeMethod::BDF ? CV_BDF : CV_ADAMS, P->Ctx);
+    P->Mem = CVodeCreate(Active == OdeMethod::BDF ? CV_BDF : CV_ADAMS, P->Ctx);
     Flag |= CVodeInit(P->Mem, rhs, CurrentX, P->Y);
     Flag |= CVodeSetUserData(P->Mem, P.get());
     Flag |= CVodeSetErrHandlerFn(P->Mem, handler, P.get());
     Flag |= CVodeSVtolerances(P->Mem, RTol, P->ATol);
     Flag |= CVodeSetMaxNumSteps(P->Mem, 100000);
-    if (Method == OdeMethod::BDF) {
+    if (Active == OdeMethod::BDF) {
       P->A = SUNDenseMatrix(N, N, P->Ctx);
       P->LS = SUNLinSol_Dense(P->Y, P->A, P->Ctx);
       Flag |= CVodeSetLinearSolver(P->Mem, P->LS, P->A);
@@ -204,7 +210,7 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
     Flag |= ERKStepSetUserData(P->Mem, P.get());
     Flag |= ERKStepSetErrHandlerFn(P->Mem, handler, P.get());
     Flag |= ERKStepSetMaxNumSteps(P->Mem, 100000);
-    if (Method == OdeMethod::RungeKutta5) {
+    if (Active == OdeMethod::RungeKutta5) {
       Flag |= ERKStepSVtolerances(P->Mem, RTol, P->ATol);
       Flag |= ERKStepSetTableNum(P->Mem, ARKODE_DORMAND_PRINCE_7_4_5);
     } else {
@@ -219,7 +225,7 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
   }
   if (!P->Mem || Flag != 0)
     throw OdeError(std::string("GenericOde: could not set up ") +
-                   methodName(Method) + " (" + P->LastMessage + ")");
+                   methodName(Active) + " (" + P->LastMessage + ")");
 }
 
 bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
@@ -250,8 +256,9 @@ bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
     return false;
   }
   realtype Reached = CurrentX;
-  int Flag = P->Cvode ? CVode(P->Mem, X, P->Y, &Reached, CV_NORMAL)
-                      : ERKStepEvolve(P->Mem, X, P->Y, &Reached, ARK_NORMAL);
+  int Flag = Method == OdeMethod::Automatic ? stepAutomatically(X, Reached)
+             : P->Cvode ? CVode(P->Mem, X, P->Y, &Reached, CV_NORMAL)
+                        : ERKStepEvolve(P->Mem, X, P->Y, &Reached, ARK_NORMAL);
   if (Flag < 0) {
     double H = 0;
     if (P->Cvode)
@@ -259,7 +266,7 @@ bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
     else
       ERKStepGetLastStep(P->Mem, &H);
     std::ostringstream S;
-    S << "GenericOde (" << methodName(Method) << ") failed at x = " << Reached
+    S << "GenericOde (" << methodName(Active) << ") failed at x = " << Reached
       << " on its way to " << X << ", last step " << H << ": ";
     if (char *Name = P->Cvode ? CVodeGetReturnFlagName(Flag)
                               : ERKStepGetReturnFlagName(Flag)) {
@@ -268,7 +275,7 @@ bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
     }
     if (!P->LastMessage.empty())
       S << " (" << P->LastMessage << ")";
-    S << suggestion(Method, Flag);
+    S << suggestion(Active, Flag);
     throw OdeError(S.str());
   }
   CurrentX = Reached;
@@ -296,23 +303,83 @@ Eigen::VectorXd GenericOde::value(double X) const {
   return view(P->Dky);
 }
 
+int GenericOde::stepAutomatically(double X, double &Reached) {
+  // Adams with fixed-point iteration converges only while h L < 1: on a
+  // stiff problem CVODE must cut the step after each convergence failure.
+  // Many failures per step over a window of steps is the sign to switch.
+  constexpr long Window = 25;
+  constexpr double FailuresPerStep = 0.2;
+  long WindowSteps = 0, WindowFails = 0, LastFails = 0, LastSteps = 0;
+  if (Active == OdeMethod::Adams) {
+    CVodeGetNumNonlinSolvConvFails(P->Mem, &LastFails);
+    CVodeGetNumSteps(P->Mem, &LastSteps);
+  }
+  CVodeSetStopTime(P->Mem, X);
+  for (;;) {
+    int Flag = CVode(P->Mem, X, P->Y, &Reached, CV_ONE_STEP);
+    bool Failed = Flag < 0;
+    if (Flag == CV_TSTOP_RETURN || Flag == CV_ROOT_RETURN ||
+        (Flag >= 0 && Reached >= X))
+      return Flag == CV_ROOT_RETURN ? CV_ROOT_RETURN : CV_SUCCESS;
+    if (Active != OdeMethod::Adams)
+      if (Failed)
+        return Flag;
+    bool Stiff = Failed && (Flag == CV_CONV_FAILURE || Flag == CV_ERR_FAILURE ||
+                            Flag == CV_TOO_MUCH_WORK);
+    if (!Failed && Active == OdeMethod::Adams) {
+      long Fails = 0, Steps = 0;
+      CVodeGetNumNonlinSolvConvFails(P->Mem, &Fails);
+      CVodeGetNumSteps(P->Mem, &Steps);
+      WindowFails += Fails - LastFails;
+      WindowSteps += Steps - LastSteps;
+      LastFails = Fails;
+      LastSteps = Steps;
+      if (WindowSteps >= Window) {
+        Stiff = static_cast<double>(WindowFails) >
+                FailuresPerStep * static_cast<double>(WindowSteps);
+        WindowSteps = WindowFails = 0;
+      }
+    }
+    if (Failed && !Stiff)
+      return Flag;
+    if (!Stiff)
+      continue;
+    // Switch: BDF from the last accepted state.
+    OdeStatistics Before = statistics();
+    Eigen::VectorXd Y = view(P->Y);
+    CurrentX = Reached;
+    Active = OdeMethod::BDF;
+    SwitchX = Reached;
+    P.reset();
+    start(Y);
+    Earlier = Before;
+    CVodeSetStopTime(P->Mem, X);
+  }
+}
+
 OdeStatistics GenericOde::statistics() const {
-  OdeStatistics S;
+  OdeStatistics S = Earlier;
   if (!P)
     return S;
+  OdeStatistics Now;
   if (P->Cvode) {
-    CVodeGetNumSteps(P->Mem, &S.Steps);
-    CVodeGetNumRhsEvals(P->Mem, &S.RhsEvaluations);
-    CVodeGetNumErrTestFails(P->Mem, &S.ErrorTestFailures);
-    CVodeGetLastStep(P->Mem, &S.LastStep);
-    if (Method == OdeMethod::BDF)
-      CVodeGetNumJacEvals(P->Mem, &S.JacobianEvaluations);
+    CVodeGetNumSteps(P->Mem, &Now.Steps);
+    CVodeGetNumRhsEvals(P->Mem, &Now.RhsEvaluations);
+    CVodeGetNumErrTestFails(P->Mem, &Now.ErrorTestFailures);
+    CVodeGetLastStep(P->Mem, &Now.LastStep);
+    if (Active == OdeMethod::BDF)
+      CVodeGetNumJacEvals(P->Mem, &Now.JacobianEvaluations);
   } else {
-    ERKStepGetNumSteps(P->Mem, &S.Steps);
-    ERKStepGetNumRhsEvals(P->Mem, &S.RhsEvaluations);
-    ERKStepGetNumErrTestFails(P->Mem, &S.ErrorTestFailures);
-    ERKStepGetLastStep(P->Mem, &S.LastStep);
+    ERKStepGetNumSteps(P->Mem, &Now.Steps);
+    ERKStepGetNumRhsEvals(P->Mem, &Now.RhsEvaluations);
+    ERKStepGetNumErrTestFails(P->Mem, &Now.ErrorTestFailures);
+    ERKStepGetLastStep(P->Mem, &Now.LastStep);
   }
+  S.Steps += Now.Steps;
+  S.RhsEvaluations += Now.RhsEvaluations;
+  S.JacobianEvaluations += Now.JacobianEvaluations;
+  S.ErrorTestFailures += Now.ErrorTestFailures;
+  S.LastStep = Now.LastStep;
   return S;
 }
 

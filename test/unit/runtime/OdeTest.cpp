@@ -147,6 +147,39 @@ TEST(GenericOde, StiffRobertsonWithBDFMatchesSundialsExample) {
   EXPECT_LT(S.Steps, 2000); // the example took 542
 }
 
+TEST(GenericOde, AutomaticSwitchesToBDFOnAStiffProblem) {
+  GenericOde Ode(OdeMethod::Automatic, 3, 0.0, robertson, 1e-4);
+  VectorXd ATol(3);
+  ATol << 1e-8, 1e-14, 1e-6;
+  Ode.setTolerances(1e-4, ATol);
+  VectorXd Y(3);
+  Y << 1.0, 0.0, 0.0;
+  EXPECT_EQ(Ode.activeMethod(), OdeMethod::Adams);
+  // The same published values as above (cvRoberts_dns.out).
+  Ode.solveTo(4.0e1, Y);
+  EXPECT_NEAR(Y(0), 7.158017e-01, 1e-3 * 7.158017e-01 + 1e-7);
+  EXPECT_NEAR(Y(2), 2.841892e-01, 1e-3 * 2.841892e-01 + 1e-5);
+  Ode.solveTo(4.0e10, Y);
+  EXPECT_NEAR(Y(0), 6.934511e-08, 1e-3 * 6.934511e-08 + 1e-7);
+  EXPECT_NEAR(Y(2), 9.999999e-01, 1e-3 * 9.999999e-01 + 1e-5);
+  EXPECT_EQ(Ode.activeMethod(), OdeMethod::BDF);
+  // Robertson turns stiff almost at once (its fast transient lasts ~1e-4).
+  EXPECT_LT(Ode.switchedAt(), 1.0);
+  oce::OdeStatistics S = Ode.statistics();
+  EXPECT_LT(S.Steps, 3000);
+  EXPECT_GT(S.JacobianEvaluations, 0);
+}
+
+TEST(GenericOde, AutomaticStaysWithAdamsOnANonStiffProblem) {
+  GenericOde Ode(OdeMethod::Automatic, 2, 0.0, oscillator, 1e-9);
+  VectorXd Y(2);
+  Y << 1.0, 0.0;
+  Ode.solveTo(20.0, Y);
+  EXPECT_EQ(Ode.activeMethod(), OdeMethod::Adams);
+  EXPECT_TRUE(std::isnan(Ode.switchedAt()));
+  EXPECT_NEAR(Y(0), std::cos(20.0), 1e-6);
+}
+
 TEST(GenericOde, FailuresSayWhereAndWhatToTry) {
   // Robertson with the non-stiff method runs out of steps; the error names
   // the method and the time and suggests BDF.

@@ -10,9 +10,11 @@
 // fixed-point iteration), BDF (Gear's method: CVODE's BDF with Newton and a
 // dense direct solver, for stiff problems), a fifth-order Runge-Kutta
 // (ARKODE's explicit Dormand-Prince 5(4)), and Euler only when named.
-// Dense output between steps (value(x) inside the last step), root finding
-// on the integrator's own interpolant (for the event engine), and the
-// integrator's statistics.
+// Automatic starts with Adams and switches to BDF when the fixed-point
+// iteration shows stiffness (convergence failures forcing steps down, as
+// LSODA detects it). Dense output between steps (value(x) inside the last
+// step), root finding on the integrator's own interpolant (for the event
+// engine), and the integrator's statistics.
 //
 //===----------------------------------------------------------------------===//
 #ifndef OCE_GENERIC_ODE_H
@@ -31,6 +33,7 @@
 namespace oce {
 
 enum class OdeMethod {
+  Automatic,   ///< Adams, switching to BDF when the problem shows stiffness
   Adams,       ///< variable order 1-12 Adams-Moulton (non-stiff; default)
   BDF,         ///< variable order 1-5 backward differences (Gear; stiff)
   RungeKutta5, ///< explicit Dormand-Prince 5(4) with error control
@@ -94,6 +97,10 @@ public:
   const std::vector<int> &rootsFound() const { return Roots; }
 
   OdeMethod method() const { return Method; }
+  /// The method integrating now (Automatic: Adams, or BDF once switched).
+  OdeMethod activeMethod() const { return Active; }
+  /// Where Automatic switched to BDF (NaN if it has not).
+  double switchedAt() const { return SwitchX; }
   double x() const { return CurrentX; }
   /// y at x(): the last answer (or the restored state).
   const Eigen::VectorXd &state() const { return LastY; }
@@ -108,8 +115,13 @@ public:
 
 private:
   void start(const Eigen::VectorXd &Y0);
+  /// Automatic: steps one at a time, watching Adams for stiffness.
+  int stepAutomatically(double X, double &Reached);
 
   OdeMethod Method;
+  OdeMethod Active;
+  double SwitchX;
+  OdeStatistics Earlier; ///< of integrators before a switch
   int N;
   double X0, CurrentX;
   OdeFunction F;
