@@ -10,6 +10,7 @@ add_library(oce_runtime
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
   src/numerical/Libraries.cpp
+  src/structuring/Frame.cpp
   src/structuring/Rotation.cpp
 )
 add_library(OCE::runtime ALIAS oce_runtime)
