@@ -25,11 +25,3 @@ config.substitutions.append(("%oce_include", config.oce_include))
 config.substitutions.append(("%oce_build_include", config.oce_build_include))
 config.substitutions.append(("%eigen_include", config.eigen_include))
 config.substitutions.append(("%resource_dir", config.resource_dir))
-# Runs a command as an unprivileged user when the tests run as root (root
-# reads any file, so "unreadable" needs someone else).
-if hasattr(os, "geteuid") and os.geteuid() == 0:
-    config.substitutions.append(
-        ("%unprivileged", "setpriv --reuid=65534 --regid=65534 --clear-groups"))
-    config.available_features.add("root")
-else:
-    config.substitutions.append(("%unprivileged", ""))
