@@ -116,13 +116,19 @@ void robertson(double, const VectorXd &Y, VectorXd &D) {
   D(1) = -D(0) - D(2);
 }
 
-TEST(GenericOde, StiffRobertsonWithBDFMatchesSundialsExample) {
-  GenericOde Ode(OdeMethod::BDF, 3, 0.0, robertson, 1e-4);
+/// The example's set-up: its tolerances; returns y(0).
+VectorXd setUpRobertson(GenericOde &Ode) {
   VectorXd ATol(3);
   ATol << 1e-8, 1e-14, 1e-6;
   Ode.setTolerances(1e-4, ATol);
   VectorXd Y(3);
   Y << 1.0, 0.0, 0.0;
+  return Y;
+}
+
+TEST(GenericOde, StiffRobertsonWithBDFMatchesSundialsExample) {
+  GenericOde Ode(OdeMethod::BDF, 3, 0.0, robertson, 1e-4);
+  VectorXd Y = setUpRobertson(Ode);
   struct Row {
     double T, Y1, Y2, Y3;
   } Expected[] = {
@@ -149,11 +155,7 @@ TEST(GenericOde, StiffRobertsonWithBDFMatchesSundialsExample) {
 
 TEST(GenericOde, AutomaticSwitchesToBDFOnAStiffProblem) {
   GenericOde Ode(OdeMethod::Automatic, 3, 0.0, robertson, 1e-4);
-  VectorXd ATol(3);
-  ATol << 1e-8, 1e-14, 1e-6;
-  Ode.setTolerances(1e-4, ATol);
-  VectorXd Y(3);
-  Y << 1.0, 0.0, 0.0;
+  VectorXd Y = setUpRobertson(Ode);
   EXPECT_EQ(Ode.activeMethod(), OdeMethod::Adams);
   // The same published values as above (cvRoberts_dns.out).
   Ode.solveTo(4.0e1, Y);

@@ -13,16 +13,30 @@
 struct Scalar {
   double v;
   Scalar(double x = 0) : v(x) {}
-  Scalar &operator+=(Scalar o) { v += o.v; return *this; }
-  Scalar &operator-=(Scalar o) { v -= o.v; return *this; }
-  Scalar &operator*=(Scalar o) { v *= o.v; return *this; }
-  Scalar &operator/=(Scalar o) { v /= o.v; return *this; }
+  Scalar &operator+=(Scalar o) {
+    v += o.v;
+    return *this;
+  }
+  Scalar &operator-=(Scalar o) {
+    v -= o.v;
+    return *this;
+  }
+  Scalar &operator*=(Scalar o) {
+    v *= o.v;
+    return *this;
+  }
+  Scalar &operator/=(Scalar o) {
+    v /= o.v;
+    return *this;
+  }
 };
 inline Scalar operator+(Scalar a, Scalar b) { return a.v + b.v; }
 inline Scalar operator-(Scalar a, Scalar b) { return a.v - b.v; }
 inline Scalar operator*(Scalar a, Scalar b) { return a.v * b.v; }
 inline Scalar operator/(Scalar a, Scalar b) { return a.v / b.v; }
-inline Scalar operator%(Scalar a, Scalar b) { return a.v - b.v * int(a.v / b.v); }
+inline Scalar operator%(Scalar a, Scalar b) {
+  return a.v - b.v * int(a.v / b.v);
+}
 inline Scalar operator-(Scalar a) { return -a.v; }
 inline Scalar operator+(Scalar a) { return a; }
 inline bool operator<(Scalar a, Scalar b) { return a.v < b.v; }
