@@ -11,6 +11,7 @@ add_library(oce_runtime
   src/generic/Ode.cpp
   src/numerical/Libraries.cpp
   src/structuring/Frame.cpp
+  src/structuring/Path.cpp
   src/structuring/Rotation.cpp
 )
 add_library(OCE::runtime ALIAS oce_runtime)

@@ -16,6 +16,7 @@
 #include "oce/generic/Ode.h"
 #include "oce/numerical/Libraries.h"
 #include "oce/structuring/Frame.h"
+#include "oce/structuring/Path.h"
 #include "oce/structuring/Rotation.h"
 #include "oce/structuring/Vector3.h"
 
