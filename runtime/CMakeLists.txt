@@ -13,6 +13,7 @@ add_library(oce_runtime
   src/structuring/Frame.cpp
   src/structuring/Path.cpp
   src/structuring/Rotation.cpp
+  src/structuring/SvgPath.cpp
 )
 add_library(OCE::runtime ALIAS oce_runtime)
 set_target_properties(oce_runtime PROPERTIES EXPORT_NAME runtime

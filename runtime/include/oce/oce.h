@@ -18,6 +18,7 @@
 #include "oce/structuring/Frame.h"
 #include "oce/structuring/Path.h"
 #include "oce/structuring/Rotation.h"
+#include "oce/structuring/SvgPath.h"
 #include "oce/structuring/Vector3.h"
 
 #endif // OCE_OCE_H

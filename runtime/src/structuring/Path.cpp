@@ -97,6 +97,10 @@ double GenericPath::curvature(double T) const {
   return magnitude(D1 ^ derivative(T, 2)) / (Speed * Speed * Speed);
 }
 
+double GenericPath::integratedLength(double A, double B) const {
+  return integrateLength(*this, A, B);
+}
+
 double GenericPath::length(double T) const {
   checkTime(T);
   return integrateLength(*this, T0, std::min(T, T1));

@@ -56,6 +56,9 @@ public:
 
 protected:
   void checkTime(double T) const;
+  /// The integral of |r'| over [A, B] (A <= B inside the path): for paths
+  /// whose length() adds up smooth pieces.
+  double integratedLength(double A, double B) const;
   double T0, T1;
 };
 
