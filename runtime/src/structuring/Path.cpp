@@ -37,12 +37,10 @@ std::vector<double> counting(size_t N) {
   return T;
 }
 
-/// The length of P from A to B: s' = |r'(t)| by the fifth-order Runge-Kutta
-/// of layer 4.
-double integrateLength(const GenericPath &P, double A, double B) {
-  if (B <= A)
-    return 0.0;
-  GenericOde Ode(
+/// An integrator of s' = |r'(t)| on P from A (towards B), by the
+/// fifth-order Runge-Kutta of layer 4.
+GenericOde lengthIntegrator(const GenericPath &P, double A, double B) {
+  return GenericOde(
       OdeMethod::RungeKutta5, 1, A,
       [&P, A, B](double T, const Eigen::VectorXd &, Eigen::VectorXd &D) {
         // The integrator may look a little past B (it steps over and
@@ -50,6 +48,13 @@ double integrateLength(const GenericPath &P, double A, double B) {
         D(0) = magnitude(P.derivative(std::clamp(T, A, B), 1));
       },
       LengthTolerance);
+}
+
+/// The length of P from A to B.
+double integrateLength(const GenericPath &P, double A, double B) {
+  if (B <= A)
+    return 0.0;
+  GenericOde Ode = lengthIntegrator(P, A, B);
   Eigen::VectorXd S = Eigen::VectorXd::Zero(1);
   Ode.solveTo(B, S);
   return S(0);
@@ -212,12 +217,7 @@ ArcLengthPath::ArcLengthPath(const GenericPath &B)
   // inversion in baseTime().
   constexpr int Knots = 128;
   double A = Base->startTime(), E = Base->endTime();
-  GenericOde Ode(
-      OdeMethod::RungeKutta5, 1, A,
-      [this, A, E](double T, const Eigen::VectorXd &, Eigen::VectorXd &D) {
-        D(0) = magnitude(Base->derivative(std::clamp(T, A, E), 1));
-      },
-      LengthTolerance);
+  GenericOde Ode = lengthIntegrator(*Base, A, E);
   Eigen::VectorXd S = Eigen::VectorXd::Zero(1);
   TableT.push_back(A);
   TableS.push_back(0.0);
