@@ -3,6 +3,8 @@
 #include "oce/structuring/Frame.h"
 #include "oce/core/Error.h"
 
+#include "VectorTesting.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,9 +17,7 @@ using oce::PointState;
 using oce::Rotation;
 using oce::Vector3;
 
-double distance(const Vector3 &A, const Vector3 &B) {
-  return (A.eigen() - B.eigen()).norm();
-}
+using oce::testing::distance;
 
 /// A frame turning about z at 0.7 rad/s while its origin accelerates.
 FrameMotion spinning(double T) {

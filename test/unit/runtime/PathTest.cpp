@@ -3,6 +3,8 @@
 #include "oce/structuring/Path.h"
 #include "oce/core/Error.h"
 
+#include "VectorTesting.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,9 +16,7 @@ using oce::LinPath;
 using oce::Vector3;
 constexpr double Pi = 3.14159265358979323846;
 
-double distance(const Vector3 &A, const Vector3 &B) {
-  return (A.eigen() - B.eigen()).norm();
-}
+using oce::testing::distance;
 
 TEST(LinPath, StraightSegmentsExactly) {
   LinPath P({Vector3(0, 0, 0), Vector3(3, 4, 0), Vector3(3, 4, 12)},

@@ -3,6 +3,8 @@
 #include "oce/structuring/Rotation.h"
 #include "oce/core/Error.h"
 
+#include "VectorTesting.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,9 +16,7 @@ using oce::Rotation;
 using oce::Vector3;
 constexpr double Pi = 3.14159265358979323846;
 
-double distance(const Vector3 &A, const Vector3 &B) {
-  return (A.eigen() - B.eigen()).norm();
-}
+using oce::testing::distance;
 
 TEST(Rotation, QuarterTurnAboutZ) {
   Rotation R = Rotation::fromAxisAngle(Vector3(0, 0, 2), Pi / 2);

@@ -3,6 +3,8 @@
 #include "oce/structuring/SvgPath.h"
 #include "oce/core/Error.h"
 
+#include "VectorTesting.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,9 +14,7 @@ namespace {
 
 using oce::Vector3;
 
-double distance(const Vector3 &A, const Vector3 &B) {
-  return (A.eigen() - B.eigen()).norm();
-}
+using oce::testing::distance;
 
 TEST(SvgPath, LinesAreExactAndTheirLengthsToo) {
   oce::BezierSplinePath P = oce::parseSvgPathData("M0,0 L3,4 h3 v-4");
