@@ -39,6 +39,13 @@ find_program(OCE_CLANGXX NAMES clang++-16 clang++ HINTS ${LLVM_TOOLS_BINARY_DIR}
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 find_package(Ceres 2.1 REQUIRED CONFIG)
+# NLopt: the constrained NLP solvers (SLSQP, AUGLAG, COBYLA) behind
+# oce::minimize for general constraints; see docs/numerics.md.
+find_package(NLopt 2.7 REQUIRED CONFIG)
+# Boost.Math (header-only): bracketed scalar root finding (TOMS 748).
+find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers)
+# LAPACK: banded LU (dgbtrf/dgbtrs), which Eigen does not provide.
+find_package(LAPACK REQUIRED)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark CONFIG)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -27,9 +27,10 @@ target_link_libraries(oce_runtime PUBLIC
   Eigen3::Eigen
   Ceres::ceres
   SUNDIALS::generic_shared SUNDIALS::cvode_shared SUNDIALS::arkode_shared
-  SUNDIALS::kinsol_shared
+  SUNDIALS::kinsol_shared SUNDIALS::ida_shared
   SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
-  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
+  NLopt::nlopt Boost::headers LAPACK::LAPACK)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)
 
 install(TARGETS oce_runtime EXPORT OCETargets

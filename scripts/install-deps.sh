@@ -12,7 +12,8 @@ packages=(
   clang-16 libclang-16-dev libclang-common-16-dev libclang-cpp16-dev llvm-16-dev
   llvm-16-tools
   # runtime numerics
-  libeigen3-dev libsundials-dev libceres-dev
+  libeigen3-dev libsundials-dev libceres-dev libnlopt-cxx-dev libboost-dev
+  liblapack-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev util-linux clang-format
 )
