@@ -15,6 +15,7 @@
 #include "oce/generic/LinearSystem.h"
 #include "oce/generic/Ode.h"
 #include "oce/numerical/Libraries.h"
+#include "oce/structuring/AutoDiff.h"
 #include "oce/structuring/Frame.h"
 #include "oce/structuring/Path.h"
 #include "oce/structuring/Rotation.h"
