@@ -10,6 +10,8 @@ add_library(oce_runtime
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
   src/numerical/Libraries.cpp
+  src/sequencing/Behavior.cpp
+  src/sequencing/EventGraph.cpp
   src/structuring/Frame.cpp
   src/structuring/Path.cpp
   src/structuring/Rotation.cpp

@@ -142,7 +142,7 @@ GenericOde::GenericOde(OdeMethod Method, int N, double X0, OdeFunction F,
     : Method(Method),
       Active(Method == OdeMethod::Automatic ? OdeMethod::Adams : Method),
       SwitchX(std::numeric_limits<double>::quiet_NaN()), N(N), X0(X0),
-      CurrentX(X0), F(std::move(F)), RTol(Tol),
+      CurrentX(X0), PrevX(X0), F(std::move(F)), RTol(Tol),
       ATol(Eigen::VectorXd::Constant(N > 0 ? N : 0, Tol)) {
   if (N <= 0)
     throw OdeError("GenericOde: the number of equations must be positive, "
@@ -228,17 +228,18 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
                    methodName(Active) + " (" + P->LastMessage + ")");
 }
 
-bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
+void GenericOde::prepare(double X, const Eigen::VectorXd &Y,
+                         const char *Caller) {
   if (Y.size() != N)
-    throw OdeError("GenericOde::solve: y has " + std::to_string(Y.size()) +
+    throw OdeError(std::string(Caller) + ": y has " + std::to_string(Y.size()) +
                    " components, the system " + std::to_string(N));
   if (!std::isfinite(X) || X < CurrentX)
-    throw OdeError("GenericOde::solve: x = " + std::to_string(X) +
+    throw OdeError(std::string(Caller) + ": x = " + std::to_string(X) +
                    " is before the current x = " + std::to_string(CurrentX) +
                    " (integration goes forward)");
   if (!Y.allFinite())
-    throw OdeError("GenericOde::solve: y holds NaN or Inf at x = " +
-                   std::to_string(CurrentX));
+    throw OdeError(std::string(Caller) +
+                   ": y holds NaN or Inf at x = " + std::to_string(CurrentX));
   if (Method == OdeMethod::Euler && EulerStep <= 0)
     EulerStep = (X - CurrentX) / 1000.0;
   if (!P) {
@@ -251,6 +252,30 @@ bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
       throw OdeError("GenericOde: could not restart (" + P->LastMessage + ")");
   }
   Roots.assign(static_cast<size_t>(RootCount), 0);
+}
+
+void GenericOde::fail(int Flag, double Reached, double X) const {
+  double H = 0;
+  if (P->Cvode)
+    CVodeGetLastStep(P->Mem, &H);
+  else
+    ERKStepGetLastStep(P->Mem, &H);
+  std::ostringstream S;
+  S << "GenericOde (" << methodName(Active) << ") failed at x = " << Reached
+    << " on its way to " << X << ", last step " << H << ": ";
+  if (char *Name = P->Cvode ? CVodeGetReturnFlagName(Flag)
+                            : ERKStepGetReturnFlagName(Flag)) {
+    S << Name;
+    std::free(Name);
+  }
+  if (!P->LastMessage.empty())
+    S << " (" << P->LastMessage << ")";
+  S << suggestion(Active, Flag);
+  throw OdeError(S.str());
+}
+
+bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
+  prepare(X, Y, "GenericOde::solve");
   if (X == CurrentX) {
     LastY = Y;
     return false;
@@ -259,25 +284,9 @@ bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
   int Flag = Method == OdeMethod::Automatic ? stepAutomatically(X, Reached)
              : P->Cvode ? CVode(P->Mem, X, P->Y, &Reached, CV_NORMAL)
                         : ERKStepEvolve(P->Mem, X, P->Y, &Reached, ARK_NORMAL);
-  if (Flag < 0) {
-    double H = 0;
-    if (P->Cvode)
-      CVodeGetLastStep(P->Mem, &H);
-    else
-      ERKStepGetLastStep(P->Mem, &H);
-    std::ostringstream S;
-    S << "GenericOde (" << methodName(Active) << ") failed at x = " << Reached
-      << " on its way to " << X << ", last step " << H << ": ";
-    if (char *Name = P->Cvode ? CVodeGetReturnFlagName(Flag)
-                              : ERKStepGetReturnFlagName(Flag)) {
-      S << Name;
-      std::free(Name);
-    }
-    if (!P->LastMessage.empty())
-      S << " (" << P->LastMessage << ")";
-    S << suggestion(Active, Flag);
-    throw OdeError(S.str());
-  }
+  if (Flag < 0)
+    fail(Flag, Reached, X);
+  PrevX = CurrentX;
   CurrentX = Reached;
   Y = view(P->Y);
   LastY = Y;
@@ -292,6 +301,47 @@ bool GenericOde::solve(double &X, Eigen::VectorXd &Y) {
   return Root;
 }
 
+double GenericOde::step(double XMax, Eigen::VectorXd &Y) {
+  prepare(XMax, Y, "GenericOde::step");
+  if (XMax == CurrentX) {
+    LastY = Y;
+    return CurrentX;
+  }
+  realtype Reached = CurrentX;
+  int Flag = 0;
+  if (Method == OdeMethod::Automatic) {
+    Flag = stepAutomatically(XMax, Reached, /*OneStep=*/true);
+  } else if (P->Cvode) {
+    CVodeSetStopTime(P->Mem, XMax);
+    Flag = CVode(P->Mem, XMax, P->Y, &Reached, CV_ONE_STEP);
+  } else {
+    ERKStepSetStopTime(P->Mem, XMax);
+    Flag = ERKStepEvolve(P->Mem, XMax, P->Y, &Reached, ARK_ONE_STEP);
+  }
+  if (Flag < 0)
+    fail(Flag, Reached, XMax);
+  PrevX = CurrentX;
+  CurrentX = Reached;
+  Y = view(P->Y);
+  LastY = Y;
+  return CurrentX;
+}
+
+void GenericOde::restart(double X, const Eigen::VectorXd &Y) {
+  if (Y.size() != N || !Y.allFinite() || !std::isfinite(X))
+    throw OdeError("GenericOde::restart: needs a finite x and " +
+                   std::to_string(N) + " finite components");
+  CurrentX = PrevX = X;
+  LastY = Y;
+  if (!P)
+    return; // the first step starts the integrator from LastY
+  view(P->Y) = Y;
+  int Flag = P->Cvode ? CVodeReInit(P->Mem, X, P->Y)
+                      : ERKStepReInit(P->Mem, rhs, X, P->Y);
+  if (Flag != 0)
+    throw OdeError("GenericOde: could not restart (" + P->LastMessage + ")");
+}
+
 Eigen::VectorXd GenericOde::value(double X) const {
   if (!P)
     throw OdeError("GenericOde::value: nothing integrated yet");
@@ -303,13 +353,29 @@ Eigen::VectorXd GenericOde::value(double X) const {
   return view(P->Dky);
 }
 
-int GenericOde::stepAutomatically(double X, double &Reached) {
+void GenericOde::switchToBdf(double At) {
+  OdeStatistics Before = statistics();
+  Eigen::VectorXd Y = view(P->Y);
+  CurrentX = At;
+  Active = OdeMethod::BDF;
+  SwitchX = At;
+  P.reset();
+  start(Y);
+  Earlier = Before;
+}
+
+int GenericOde::stepAutomatically(double X, double &Reached, bool OneStep) {
   // Adams with fixed-point iteration converges only while h L < 1: on a
   // stiff problem CVODE must cut the step after each convergence failure.
   // Many failures per step over a window of steps is the sign to switch.
+  // The window lives in the object: in one-step mode it spans calls.
   constexpr long Window = 25;
   constexpr double FailuresPerStep = 0.2;
-  long WindowSteps = 0, WindowFails = 0, LastFails = 0, LastSteps = 0;
+  if (PendingSwitch) { // seen at the end of the last step, taken now
+    PendingSwitch = false;
+    switchToBdf(CurrentX);
+  }
+  long LastFails = 0, LastSteps = 0;
   if (Active == OdeMethod::Adams) {
     CVodeGetNumNonlinSolvConvFails(P->Mem, &LastFails);
     CVodeGetNumSteps(P->Mem, &LastSteps);
@@ -318,15 +384,15 @@ int GenericOde::stepAutomatically(double X, double &Reached) {
   for (;;) {
     int Flag = CVode(P->Mem, X, P->Y, &Reached, CV_ONE_STEP);
     bool Failed = Flag < 0;
-    if (Flag == CV_TSTOP_RETURN || Flag == CV_ROOT_RETURN ||
-        (Flag >= 0 && Reached >= X))
-      return Flag == CV_ROOT_RETURN ? CV_ROOT_RETURN : CV_SUCCESS;
-    if (Active != OdeMethod::Adams)
-      if (Failed)
-        return Flag;
+    bool Done = Flag == CV_TSTOP_RETURN || Flag == CV_ROOT_RETURN ||
+                (Flag >= 0 && (Reached >= X || OneStep));
+    if (Active != OdeMethod::Adams && (Failed || Done))
+      return Done && Flag == CV_ROOT_RETURN ? CV_ROOT_RETURN
+             : Done                         ? CV_SUCCESS
+                                            : Flag;
     bool Stiff = Failed && (Flag == CV_CONV_FAILURE || Flag == CV_ERR_FAILURE ||
                             Flag == CV_TOO_MUCH_WORK);
-    if (!Failed && Active == OdeMethod::Adams) {
+    if (!Failed) {
       long Fails = 0, Steps = 0;
       CVodeGetNumNonlinSolvConvFails(P->Mem, &Fails);
       CVodeGetNumSteps(P->Mem, &Steps);
@@ -342,18 +408,18 @@ int GenericOde::stepAutomatically(double X, double &Reached) {
     }
     if (Failed && !Stiff)
       return Flag;
+    if (Done) {
+      // The step stands (its dense output is still needed): switch at the
+      // next call.
+      PendingSwitch = PendingSwitch || Stiff;
+      return Flag == CV_ROOT_RETURN ? CV_ROOT_RETURN : CV_SUCCESS;
+    }
     if (!Stiff)
       continue;
     // Switch: BDF from the last accepted state.
-    OdeStatistics Before = statistics();
-    Eigen::VectorXd Y = view(P->Y);
-    CurrentX = Reached;
-    Active = OdeMethod::BDF;
-    SwitchX = Reached;
-    P.reset();
-    start(Y);
-    Earlier = Before;
+    switchToBdf(Reached);
     CVodeSetStopTime(P->Mem, X);
+    LastFails = LastSteps = 0;
   }
 }
 

@@ -91,6 +91,18 @@ public:
     solve(At, Y);
   }
 
+  /// One step of the integrator towards XMax, never past it; returns the x
+  /// reached and writes y there into Y. Y as in solve() (a changed Y
+  /// restarts). The last step, [lastStepStart(), x()], is then covered by
+  /// value(). For the event engine, which looks for events in every step.
+  double step(double XMax, Eigen::VectorXd &Y);
+  /// Where the last step began.
+  double lastStepStart() const { return PrevX; }
+  /// Starts afresh at X from Y (a new behavior's local time 0, or a state
+  /// changed by an event): the method's history is dropped, its statistics
+  /// kept.
+  void restart(double X, const Eigen::VectorXd &Y);
+
   /// y at X inside the last step (dense output, no new steps).
   Eigen::VectorXd value(double X) const;
   /// Which root functions vanished at the last stop (+1 rising, -1 falling).
@@ -115,15 +127,23 @@ public:
 
 private:
   void start(const Eigen::VectorXd &Y0);
-  /// Automatic: steps one at a time, watching Adams for stiffness.
-  int stepAutomatically(double X, double &Reached);
+  /// Checks Y and (re)starts the integrator from it when needed.
+  void prepare(double X, const Eigen::VectorXd &Y, const char *Caller);
+  /// Turns a failed flag into an OdeError with the method, x and step.
+  [[noreturn]] void fail(int Flag, double Reached, double X) const;
+  /// Automatic: steps one at a time, watching Adams for stiffness (only
+  /// one successful step if OneStep).
+  int stepAutomatically(double X, double &Reached, bool OneStep = false);
+  void switchToBdf(double At);
 
   OdeMethod Method;
   OdeMethod Active;
   double SwitchX;
-  OdeStatistics Earlier; ///< of integrators before a switch
+  OdeStatistics Earlier;                 ///< of integrators before a switch
+  long WindowSteps = 0, WindowFails = 0; ///< Automatic's stiffness window
+  bool PendingSwitch = false;
   int N;
-  double X0, CurrentX;
+  double X0, CurrentX, PrevX;
   OdeFunction F;
   double RTol;
   Eigen::VectorXd ATol;
