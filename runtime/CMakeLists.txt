@@ -12,6 +12,7 @@ add_library(oce_runtime
   src/numerical/Libraries.cpp
   src/sequencing/Behavior.cpp
   src/sequencing/EventGraph.cpp
+  src/sequencing/Subsystems.cpp
   src/structuring/Frame.cpp
   src/structuring/Path.cpp
   src/structuring/Rotation.cpp

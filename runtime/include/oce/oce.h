@@ -18,6 +18,7 @@
 #include "oce/sequencing/Behavior.h"
 #include "oce/sequencing/Condition.h"
 #include "oce/sequencing/EventGraph.h"
+#include "oce/sequencing/Subsystems.h"
 #include "oce/structuring/AutoDiff.h"
 #include "oce/structuring/Frame.h"
 #include "oce/structuring/Path.h"

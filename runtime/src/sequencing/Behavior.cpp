@@ -63,6 +63,12 @@ void OdeBehavior::truncate(double T) {
   StepBegin = StepEnd = T;
 }
 
+void OdeBehavior::resume(double T) {
+  Model.Get(Y); // the objects as the event's actions left them
+  Ode->restart(localTime(T), Y);
+  StepBegin = StepEnd = T;
+}
+
 OdeStatistics OdeBehavior::statistics() const {
   return Ode ? Ode->statistics() : OdeStatistics();
 }
@@ -150,6 +156,8 @@ void SteppedBehavior::truncate(double T) {
   setState(T);
   StepBegin = StepEnd = At = T;
 }
+
+void SteppedBehavior::resume(double T) { StepBegin = StepEnd = At = T; }
 
 //===--- InstantBehavior --------------------------------------------------===//
 

@@ -390,6 +390,17 @@ struct EventGraph::Engine {
     }
   }
 
+  /// After the objects changed from outside: a discrete condition of the
+  /// current unit that now holds fires at once (at the next step).
+  void checkDiscrete(double T) {
+    for (const Edge &E : Cur->Out)
+      if (!E.Always && !E.When.continuous() && holds(E, T)) {
+        Pending P{&E, E.To, T, E.When.Text, {E.When.Text}, false};
+        Next = std::move(P);
+        return;
+      }
+  }
+
   struct Bracket {
     double Lo, Hi, HLo, HHi;
   };
@@ -633,6 +644,8 @@ struct EventGraph::Engine {
   }
 };
 
+bool EventGraph::eventPending() const { return Run && Run->Next; }
+
 const EventUnit *EventGraph::current() const {
   return Run && Run->Cur ? Run->Cur->Unit : nullptr;
 }
@@ -666,12 +679,24 @@ void EventGraph::truncate(double T) {
 }
 
 void EventGraph::resume(double T) {
-  Run->Next.reset();
   if (Stopped)
     return;
+  if (Now > T)
+    truncate(T);
+  // An event of this graph pending at the same instant still happens.
+  bool Pending = Run->Next.has_value();
   Run->behavior().resume(T);
   Now = T;
-  Run->rearm(T);
+  if (!Pending) {
+    Run->rearm(T);
+    Run->checkDiscrete(T);
+  }
+}
+
+void EventGraph::begin(double T0) {
+  Log.clear();
+  Stats = EventStatistics();
+  enter(T0);
 }
 
 void EventGraph::simulate(double T0, double T1, double Dt,
@@ -682,9 +707,7 @@ void EventGraph::simulate(double T0, double T1, double Dt,
   if (!(Dt > 0) || !std::isfinite(Dt))
     throw EventError("event graph '" + name() +
                      "': the frame step must be positive");
-  Log.clear();
-  Stats = EventStatistics();
-  enter(T0);
+  begin(T0);
   // Frames at T0 + k Dt, the last at T1.
   const long Frames = static_cast<long>(std::ceil((T1 - T0) / Dt - 1e-9));
   auto FrameTime = [&](long K) {

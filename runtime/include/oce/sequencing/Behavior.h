@@ -107,6 +107,7 @@ public:
   double step(double TMax) override;
   void setState(double T) override;
   void truncate(double T) override;
+  void resume(double T) override;
 
   const OdeModel &model() const { return Model; }
   /// The integrator's statistics summed over every entry.
@@ -132,6 +133,9 @@ public:
   double step(double TMax) override;
   void setState(double T) override;
   void truncate(double T) override { setState(T); }
+  /// The script owns the state: an outside change lasts until its next
+  /// evaluation.
+  void resume(double T) override { Now = T; }
 
 private:
   Script Apply;
@@ -153,6 +157,7 @@ public:
   double step(double TMax) override;
   void setState(double T) override;
   void truncate(double T) override;
+  void resume(double T) override;
   /// Re-simulations done to locate events and sample frames.
   long resimulations() const { return Resimulations; }
 

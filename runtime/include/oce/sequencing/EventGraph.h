@@ -163,6 +163,9 @@ public:
   /// Simulates from T0 to T1, calling Frame at T0, T0 + Dt, ... (and T1),
   /// each time with the objects in the state of that time (thesis §6.6).
   void simulate(double T0, double T1, double Dt, FrameFunction Frame = {});
+  /// Starts a simulation at T0 (clears the log and the statistics) without
+  /// running it: for drivers that step graphs themselves (Subsystems).
+  void begin(double T0);
 
   const std::vector<EventRecord> &events() const { return Log; }
   const EventStatistics &statistics() const { return Stats; }
@@ -171,6 +174,9 @@ public:
   /// True once the termination event happened.
   bool stopped() const { return Stopped; }
   double time() const { return Now; }
+  /// True when the last step ended at an event whose transition the next
+  /// step applies (at time()).
+  bool eventPending() const;
 
   // As a behavior of an enclosing graph.
   Kind kind() const override { return Kind::Graph; }
