@@ -78,4 +78,7 @@ endif()
 if(benchmark_FOUND)
   add_executable(oce_ode_bench numerics/OdeBench.cpp)
   target_link_libraries(oce_ode_bench PRIVATE OCE::runtime benchmark::benchmark)
+  # Event graphs against a hand-written CVODE root-finding loop.
+  add_executable(oce_events_bench sequencing/BouncingBench.cpp)
+  target_link_libraries(oce_events_bench PRIVATE OCE::runtime benchmark::benchmark)
 endif()

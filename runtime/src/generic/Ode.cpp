@@ -245,7 +245,8 @@ void GenericOde::prepare(double X, const Eigen::VectorXd &Y,
   if (!P) {
     start(Y);
   } else if (Y != LastY) {
-    view(P->Y) = Y; // a reset: restart the multistep history from it
+    view(P->Y) = Y;         // a reset: restart the multistep history from it
+    Earlier = statistics(); // re-initialising zeroes the counters
     int Flag = P->Cvode ? CVodeReInit(P->Mem, CurrentX, P->Y)
                         : ERKStepReInit(P->Mem, rhs, CurrentX, P->Y);
     if (Flag != 0)
@@ -336,6 +337,7 @@ void GenericOde::restart(double X, const Eigen::VectorXd &Y) {
   if (!P)
     return; // the first step starts the integrator from LastY
   view(P->Y) = Y;
+  Earlier = statistics(); // re-initialising zeroes the counters
   int Flag = P->Cvode ? CVodeReInit(P->Mem, X, P->Y)
                       : ERKStepReInit(P->Mem, rhs, X, P->Y);
   if (Flag != 0)
