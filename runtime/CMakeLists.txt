@@ -5,10 +5,15 @@ configure_file(src/Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/oce/Version.
                @ONLY)
 
 add_library(oce_runtime
+  src/approaches/InverseDynamics.cpp
   src/core/Object.cpp
   src/core/StateArchive.cpp
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
+  src/mathspec/Body.cpp
+  src/mathspec/Constraint.cpp
+  src/mathspec/FlexibleBody.cpp
+  src/mathspec/RigidBody.cpp
   src/numerical/Libraries.cpp
   src/sequencing/Behavior.cpp
   src/sequencing/EventGraph.cpp

@@ -11,7 +11,8 @@ add_executable(oce_runtime_tests
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp
   runtime/EventGraphTest.cpp
-  runtime/SubsystemsTest.cpp)
+  runtime/SubsystemsTest.cpp
+  runtime/InverseDynamicsTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 

@@ -8,12 +8,17 @@
 #define OCE_OCE_H
 
 #include "oce/Version.h"
+#include "oce/approaches/InverseDynamics.h"
 #include "oce/core/Dimension.h"
 #include "oce/core/Error.h"
 #include "oce/core/Object.h"
 #include "oce/core/StateArchive.h"
 #include "oce/generic/LinearSystem.h"
 #include "oce/generic/Ode.h"
+#include "oce/mathspec/Body.h"
+#include "oce/mathspec/Constraint.h"
+#include "oce/mathspec/FlexibleBody.h"
+#include "oce/mathspec/RigidBody.h"
 #include "oce/numerical/Libraries.h"
 #include "oce/sequencing/Behavior.h"
 #include "oce/sequencing/Condition.h"

@@ -41,6 +41,27 @@
 #include <type_traits>
 #include <utility>
 
+// Ceres's Jet takes its own scalar on either side of + - * /; for a Jet of
+// Jets (second derivatives, as the constraints' curvature terms use) that
+// scalar is itself a Jet, so a double literal in a user's function would not
+// compile. These pass the double on as a Jet.
+namespace ceres {
+#define OCE_NESTED_JET_SCALAR_OPERATOR(op)                                     \
+  template <typename T, int M, int N>                                          \
+  inline Jet<Jet<T, M>, N> operator op(const Jet<Jet<T, M>, N> &F, T S) {      \
+    return F op Jet<T, M>(S);                                                  \
+  }                                                                            \
+  template <typename T, int M, int N>                                          \
+  inline Jet<Jet<T, M>, N> operator op(T S, const Jet<Jet<T, M>, N> &F) {      \
+    return Jet<T, M>(S) op F;                                                  \
+  }
+OCE_NESTED_JET_SCALAR_OPERATOR(+)
+OCE_NESTED_JET_SCALAR_OPERATOR(-)
+OCE_NESTED_JET_SCALAR_OPERATOR(*)
+OCE_NESTED_JET_SCALAR_OPERATOR(/)
+#undef OCE_NESTED_JET_SCALAR_OPERATOR
+} // namespace ceres
+
 namespace oce {
 
 /// Columns of a Jacobian computed per evaluation of the function.

@@ -1,0 +1,102 @@
+//===- oce/mathspec/FlexibleBody.h - Mass-spring lattices -------*- C++ -*-===//
+//
+// Thesis §8.1 and appendix C.1: a flexible body is a parametric solid
+// position_func(u, v, w), (u, v, w) in [0, 1]^3, sampled at nu x nv x nw
+// point masses (F_Point); each hexahedron of the lattice joins every pair of
+// its eight points by a Hookean spring (F_Spring: 28 per hexahedron) of
+// constant k and rest length the pair's distance in the rest shape, with
+// optional damping along the spring. ID_FBody is the thesis's box given by
+// two corner points.
+//
+// A point on a flexible body (ID_Point) is given in lattice coordinates
+// (u, v, w) for an ID_FlexibleBody, and as a position in the rest shape for
+// an ID_FBody; it moves with the lattice by trilinear interpolation, and a
+// force on it is shared among the eight points around it by the same
+// weights.
+//
+//===----------------------------------------------------------------------===//
+#ifndef OCE_MATHSPEC_FLEXIBLEBODY_H
+#define OCE_MATHSPEC_FLEXIBLEBODY_H
+
+#include "oce/mathspec/Body.h"
+
+#include <functional>
+#include <vector>
+
+namespace oce {
+
+/// A spring of the lattice between points A and B.
+struct F_Spring {
+  int A = 0, B = 0;
+  double K = 0, RestLength = 0;
+};
+
+class ID_FlexibleBody : public ID_Body {
+public:
+  using PositionFunction = std::function<Vector3(double U, double V, double W)>;
+
+  ID_FlexibleBody(double Mass, PositionFunction Position, int Nu, int Nv,
+                  int Nw, double K, double Damping = 0.0);
+
+  double mass() const override { return Mass; }
+  int nodeCount() const { return static_cast<int>(X.size()); }
+  int node(int I, int J, int K) const { return (K * Nv + J) * Nu + I; }
+  const Vector3 &nodePosition(int N) const { return X[N]; }
+  Vector3 nodeVelocity(int N) const { return P[N] / NodeMass; }
+  const std::vector<F_Spring> &springs() const { return Springs; }
+  /// The spring constant of every spring, and the damping coefficient.
+  double springConstant() const { return KSpring; }
+
+  int stateSize() const override { return 6 * nodeCount(); }
+  void writeState(double *Y) const override;
+  void readState(const double *Y) override;
+  void computeExternalForces(double T) override;
+  void derivative(double *DY) const override;
+
+  void bind(ID_Point &Pt) const override;
+  Vector3 pointPosition(const ID_Point &Pt) const override;
+  Vector3 pointVelocity(const ID_Point &Pt) const override;
+  Vector3 pointAcceleration(const ID_Point &Pt) const override;
+  Eigen::Matrix3d mobility(const ID_Point &A, const ID_Point &B) const override;
+  void applyForce(const ID_Point &Pt, const Vector3 &F) override;
+
+  double kineticEnergy() const override;
+  /// Field and spring energy.
+  double potentialEnergy() const override;
+
+  std::string typeName() const override { return "ID_FlexibleBody"; }
+  void save(StateArchive &Out) const override;
+  void restore(StateArchive &In) override;
+
+protected:
+  /// (u, v, w) of a point given as the user wrote it.
+  virtual Vector3 latticeCoordinates(const Vector3 &Local) const {
+    return Local;
+  }
+
+private:
+  double Mass, NodeMass, KSpring, Damping;
+  int Nu, Nv, Nw;
+  std::vector<Vector3> X, P, F;
+  std::vector<F_Spring> Springs;
+};
+
+/// The thesis's flexible box between two corners (rest shape), with
+/// Nx x Ny x Nz points; points on it are given as rest-shape positions.
+class ID_FBody : public ID_FlexibleBody {
+public:
+  ID_FBody(double Mass, const Vector3 &Corner1, const Vector3 &Corner2,
+           int Nx = 3, int Ny = 3, int Nz = 3, double K = 100.0,
+           double Damping = 0.0);
+  std::string typeName() const override { return "ID_FBody"; }
+
+protected:
+  Vector3 latticeCoordinates(const Vector3 &Rest) const override;
+
+private:
+  Vector3 C1, C2;
+};
+
+} // namespace oce
+
+#endif // OCE_MATHSPEC_FLEXIBLEBODY_H

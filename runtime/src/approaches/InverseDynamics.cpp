@@ -1,0 +1,360 @@
+//===- InverseDynamics.cpp - Constraint forces and the bodies' motion -----===//
+//
+// One evaluation of the equations of motion: read every body's state, apply
+// the external forces, ask every constraint for its deviation terms, build
+// and solve the sparse system for the constraint forces, apply them, and
+// return the state's derivative to the ODE layer.
+//
+//===----------------------------------------------------------------------===//
+
+#include "oce/approaches/InverseDynamics.h"
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseQR>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <unordered_map>
+
+namespace oce {
+
+struct InverseDynamics::Solver {
+  std::vector<int> RowOf;
+  int Rows = 0;
+  std::vector<ConstraintTerms> Terms;
+  std::vector<Eigen::VectorXd> Pos, Vel, Acc;
+  /// For each body, the (constraint, point slot) pairs on it.
+  std::vector<std::vector<std::pair<int, int>>> Touching;
+  std::vector<Eigen::Triplet<double>> Triplets;
+  Eigen::SparseMatrix<double> A;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> LDLT;
+  bool Analyzed = false;
+  Eigen::VectorXd B, Lambda;
+  std::set<std::string> Warned;
+  long Evaluations = 0, LeastSquares = 0;
+  Eigen::VectorXd State;   ///< the integrator's state
+  Eigen::VectorXd Written; ///< the bodies' own view of it at the last frame
+};
+
+InverseDynamics::InverseDynamics() : OCE_Object("system") {}
+InverseDynamics::~InverseDynamics() = default;
+
+void InverseDynamics::add_body(ID_Body &B) {
+  if (std::find(Bodies.begin(), Bodies.end(), &B) != Bodies.end())
+    throw Error("InverseDynamics: " + B.describe() + " added twice");
+  Bodies.push_back(&B);
+  Started = false;
+}
+
+void InverseDynamics::add_constraint(ID_Constraint &C) {
+  Constraints.push_back(&C);
+  Started = false;
+}
+
+ID_Constraint &
+InverseDynamics::add_constraint(std::unique_ptr<ID_Constraint> C) {
+  if (!C)
+    throw Error("InverseDynamics: a null constraint");
+  Owned.push_back(std::move(C));
+  add_constraint(*Owned.back());
+  return *Owned.back();
+}
+
+PointToNail &InverseDynamics::PointToNail(const ID_Nail &N, ID_Point &P) {
+  return static_cast<oce::PointToNail &>(
+      add_constraint(std::make_unique<oce::PointToNail>(N, P)));
+}
+
+PointToPoint &InverseDynamics::PointToPoint(ID_Point &P1, ID_Point &P2) {
+  return static_cast<oce::PointToPoint &>(
+      add_constraint(std::make_unique<oce::PointToPoint>(P1, P2)));
+}
+
+PointToPath &InverseDynamics::PointToPath(ID_Point &P,
+                                          const GenericPath &Path) {
+  return static_cast<oce::PointToPath &>(
+      add_constraint(std::make_unique<oce::PointToPath>(P, Path)));
+}
+
+void InverseDynamics::setTimeConstant(double Tau) {
+  if (!(Tau > 0) || !std::isfinite(Tau))
+    throw Error("InverseDynamics: the time constant must be positive");
+  DefaultTau = Tau;
+}
+
+void InverseDynamics::setIntegrator(OdeMethod M, double Tol) {
+  if (!(Tol > 0))
+    throw Error("InverseDynamics: the tolerance must be positive");
+  Method = M;
+  Tolerance = Tol;
+  Ode.reset();
+}
+
+void InverseDynamics::warn(const std::string &Message) {
+  Warnings.push_back(Message);
+  if (WarningHook)
+    WarningHook(Message);
+  else
+    std::cerr << "oce: warning: " << Message << "\n";
+}
+
+void InverseDynamics::prepare() {
+  if (Bodies.empty())
+    throw Error("InverseDynamics: no bodies");
+  Offsets.clear();
+  int N = 0;
+  std::unordered_map<const ID_Body *, int> Index;
+  for (std::size_t I = 0; I < Bodies.size(); ++I) {
+    Offsets.push_back(N);
+    N += Bodies[I]->stateSize();
+    Index[Bodies[I]] = static_cast<int>(I);
+  }
+  S = std::make_unique<Solver>();
+  S->Touching.assign(Bodies.size(), {});
+  S->Terms.resize(Constraints.size());
+  S->Pos.resize(Constraints.size());
+  S->Vel.resize(Constraints.size());
+  S->Acc.resize(Constraints.size());
+  for (std::size_t C = 0; C < Constraints.size(); ++C) {
+    S->RowOf.push_back(S->Rows);
+    S->Rows += Constraints[C]->rows();
+    const auto &Pts = Constraints[C]->points();
+    for (std::size_t P = 0; P < Pts.size(); ++P) {
+      auto It = Index.find(&Pts[P]->body());
+      if (It == Index.end())
+        throw Error("InverseDynamics: constraint '" + Constraints[C]->name() +
+                    "' has a point on " + Pts[P]->body().describe() +
+                    ", which was not added with add_body");
+      S->Touching[It->second].push_back(
+          {static_cast<int>(C), static_cast<int>(P)});
+    }
+    S->Pos[C].resize(3 * Pts.size());
+    S->Vel[C].resize(3 * Pts.size());
+    S->Acc[C].resize(3 * Pts.size());
+  }
+  S->B.resize(S->Rows);
+  S->Lambda.setZero(S->Rows);
+  S->A.resize(S->Rows, S->Rows);
+  S->State.resize(N);
+  for (std::size_t I = 0; I < Bodies.size(); ++I)
+    Bodies[I]->writeState(S->State.data() + Offsets[I]);
+  Ode.reset();
+  Started = true;
+}
+
+void InverseDynamics::readState(const Eigen::VectorXd &Y) const {
+  for (std::size_t I = 0; I < Bodies.size(); ++I)
+    Bodies[I]->readState(Y.data() + Offsets[I]);
+}
+
+void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
+                               Eigen::VectorXd &DY) {
+  readState(Y);
+  for (ID_Body *B : Bodies)
+    B->computeExternalForces(T);
+  Solver &Sv = *S;
+  ++Sv.Evaluations;
+  for (std::size_t C = 0; C < Constraints.size(); ++C) {
+    const ID_Constraint &Con = *Constraints[C];
+    const auto &Pts = Con.points();
+    for (std::size_t P = 0; P < Pts.size(); ++P) {
+      const ID_Body &Body = Pts[P]->body();
+      Sv.Pos[C].segment<3>(3 * P) = Body.pointPosition(*Pts[P]).eigen();
+      Sv.Vel[C].segment<3>(3 * P) = Body.pointVelocity(*Pts[P]).eigen();
+      Sv.Acc[C].segment<3>(3 * P) = Body.pointAcceleration(*Pts[P]).eigen();
+    }
+    ConstraintTerms &Tm = Sv.Terms[C];
+    Con.evaluate(T, Sv.Pos[C], Sv.Vel[C], Tm);
+    if (Tm.D.size() != Con.rows() || Tm.J.rows() != Con.rows() ||
+        Tm.J.cols() != Sv.Pos[C].size())
+      throw Error("constraint '" + Con.name() +
+                  "': its deviation terms have the wrong sizes");
+    double Tau = Con.tau() > 0 ? Con.tau() : DefaultTau;
+    Sv.B.segment(Sv.RowOf[C], Con.rows()) =
+        -(Tm.J * Sv.Acc[C] + Tm.Curvature + (2.0 / Tau) * Tm.DDot +
+          Tm.D / (Tau * Tau));
+  }
+  if (Sv.Rows > 0) {
+    // A = sum over bodies of J K J^T for point pairs on the same body.
+    Sv.Triplets.clear();
+    for (std::size_t Bi = 0; Bi < Bodies.size(); ++Bi) {
+      const auto &On = Sv.Touching[Bi];
+      for (auto [C1, P1] : On)
+        for (auto [C2, P2] : On) {
+          const ID_Point &A1 = *Constraints[C1]->points()[P1];
+          const ID_Point &A2 = *Constraints[C2]->points()[P2];
+          Eigen::Matrix3d K = Bodies[Bi]->mobility(A1, A2);
+          Eigen::MatrixXd Blk =
+              Sv.Terms[C1].J.middleCols<3>(3 * P1) * K *
+              Sv.Terms[C2].J.middleCols<3>(3 * P2).transpose();
+          for (Eigen::Index R = 0; R < Blk.rows(); ++R)
+            for (Eigen::Index Q = 0; Q < Blk.cols(); ++Q)
+              Sv.Triplets.emplace_back(Sv.RowOf[C1] + R, Sv.RowOf[C2] + Q,
+                                       Blk(R, Q));
+        }
+    }
+    Sv.A.setFromTriplets(Sv.Triplets.begin(), Sv.Triplets.end());
+    if (!Sv.Analyzed) {
+      Sv.LDLT.analyzePattern(Sv.A);
+      Sv.Analyzed = true;
+    }
+    Sv.LDLT.factorize(Sv.A);
+    bool Full = Sv.LDLT.info() == Eigen::Success;
+    std::vector<int> Deficient;
+    if (Full) {
+      // A pivot that vanishes beside the largest: dependent rows.
+      const Eigen::VectorXd &D = Sv.LDLT.vectorD();
+      double Max = D.cwiseAbs().maxCoeff();
+      Full = Max > 0 && (D.cwiseAbs().array() > 1e-10 * Max).all();
+    }
+    if (Full) {
+      Sv.Lambda = Sv.LDLT.solve(Sv.B);
+    } else {
+      // Redundant or conflicting constraints: least squares.
+      ++Sv.LeastSquares;
+      Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>
+          QR;
+      Sv.A.makeCompressed();
+      QR.compute(Sv.A);
+      Sv.Lambda = QR.solve(Sv.B);
+      if (!Sv.Lambda.allFinite())
+        Sv.Lambda.setZero();
+      // The columns QR found dependent name the constraints.
+      const auto &Cols = QR.colsPermutation().indices();
+      for (Eigen::Index K = QR.rank(); K < Cols.size(); ++K)
+        Deficient.push_back(Cols[K]);
+      std::sort(Deficient.begin(), Deficient.end());
+      std::string Names;
+      for (int Row : Deficient)
+        for (std::size_t C = Constraints.size(); C-- > 0;)
+          if (Sv.RowOf[C] <= Row) {
+            std::string N =
+                "'" + Constraints[C]->name() + "' (#" + std::to_string(C) + ")";
+            if (Names.find(N) == std::string::npos)
+              Names += (Names.empty() ? "" : ", ") + N;
+            break;
+          }
+      if (Sv.Warned.insert(Names).second)
+        warn("InverseDynamics: redundant or conflicting constraints " + Names +
+             " at t = " + std::to_string(T) +
+             ": their forces are solved in the least-squares sense");
+    }
+    for (std::size_t C = 0; C < Constraints.size(); ++C) {
+      const auto &Pts = Constraints[C]->points();
+      auto L = Sv.Lambda.segment(Sv.RowOf[C], Constraints[C]->rows());
+      for (std::size_t P = 0; P < Pts.size(); ++P) {
+        Eigen::Vector3d F = Sv.Terms[C].J.middleCols<3>(3 * P).transpose() * L;
+        Pts[P]->body().applyForce(*Pts[P], Vector3(F));
+      }
+    }
+  }
+  DY.resize(Y.size());
+  for (std::size_t I = 0; I < Bodies.size(); ++I)
+    Bodies[I]->derivative(DY.data() + Offsets[I]);
+}
+
+void InverseDynamics::simulate(double T0, double T1, double Dt,
+                               FrameFunction Frame) {
+  if (!std::isfinite(T0) || !std::isfinite(T1) || T1 < T0 || !(Dt > 0))
+    throw Error("InverseDynamics::simulate needs t0 <= t1 and a positive "
+                "frame step");
+  if (!Started)
+    prepare();
+  // The bodies as they are now: if the user moved them since the last
+  // frame, start from there (else keep the integrator's own state).
+  Eigen::VectorXd Current(S->State.size());
+  for (std::size_t I = 0; I < Bodies.size(); ++I)
+    Bodies[I]->writeState(Current.data() + Offsets[I]);
+  if (Current != S->Written)
+    S->State = Current;
+  if (!Ode || T0 != Now) {
+    Ode = std::make_unique<GenericOde>(
+        Method, static_cast<int>(S->State.size()), T0,
+        [this](double T, const Eigen::VectorXd &Y, Eigen::VectorXd &DY) {
+          evaluate(T, Y, DY);
+        },
+        Tolerance);
+    Now = T0;
+  }
+  const long Frames = static_cast<long>(std::ceil((T1 - T0) / Dt - 1e-9));
+  for (long K = 0; K <= Frames; ++K) {
+    double T = K >= Frames ? T1 : T0 + static_cast<double>(K) * Dt;
+    if (T > Now)
+      Ode->solveTo(T, S->State);
+    Now = T;
+    // Leave the bodies (and their forces) in the state of this frame.
+    Eigen::VectorXd DY;
+    evaluate(T, S->State, DY);
+    S->Written.resize(S->State.size());
+    for (std::size_t I = 0; I < Bodies.size(); ++I)
+      Bodies[I]->writeState(S->Written.data() + Offsets[I]);
+    if (Frame)
+      Frame(T);
+    else
+      render(T);
+  }
+}
+
+void InverseDynamics::solve(double T0, double T1, double Dt) {
+  simulate(T0, T1, Dt, [](double) {});
+}
+
+void InverseDynamics::render(double T) {
+  for (ID_Body *B : Bodies)
+    B->render(T);
+}
+
+Eigen::VectorXd InverseDynamics::deviation(const ID_Constraint &C) const {
+  Eigen::VectorXd Pos(3 * C.points().size()), Vel(Pos.size());
+  for (std::size_t P = 0; P < C.points().size(); ++P) {
+    Pos.segment<3>(3 * P) = C.points()[P]->world().eigen();
+    Vel.segment<3>(3 * P) = C.points()[P]->velocity().eigen();
+  }
+  ConstraintTerms Tm;
+  C.evaluate(Now, Pos, Vel, Tm);
+  return Tm.D;
+}
+
+Eigen::VectorXd InverseDynamics::lambda(const ID_Constraint &C) const {
+  for (std::size_t I = 0; I < Constraints.size(); ++I)
+    if (Constraints[I] == &C && S)
+      return S->Lambda.segment(S->RowOf[I], C.rows());
+  throw Error("InverseDynamics::lambda: constraint '" + C.name() +
+              "' is not in the system (or nothing was solved yet)");
+}
+
+double InverseDynamics::energy() const {
+  double E = 0;
+  for (const ID_Body *B : Bodies)
+    E += B->kineticEnergy() + B->potentialEnergy();
+  return E;
+}
+
+InverseDynamicsStatistics InverseDynamics::statistics() const {
+  InverseDynamicsStatistics St;
+  if (S) {
+    St.Evaluations = S->Evaluations;
+    St.LeastSquares = S->LeastSquares;
+  }
+  if (Ode)
+    St.Integrator = Ode->statistics();
+  return St;
+}
+
+void InverseDynamics::save(StateArchive &Out) const {
+  Out.write(Now);
+  for (const ID_Body *B : Bodies)
+    B->save(Out);
+}
+
+void InverseDynamics::restore(StateArchive &In) {
+  Now = In.readReal();
+  for (ID_Body *B : Bodies)
+    B->restore(In);
+  Ode.reset(); // the next simulate starts afresh from the restored state
+}
+
+} // namespace oce

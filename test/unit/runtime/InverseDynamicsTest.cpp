@@ -1,0 +1,242 @@
+//===- InverseDynamicsTest.cpp - Barzel-Barr dynamics against references --===//
+
+#include "oce/approaches/InverseDynamics.h"
+#include "oce/mathspec/FlexibleBody.h"
+#include "oce/mathspec/RigidBody.h"
+#include "oce/structuring/Path.h"
+
+#include "VectorTesting.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+using oce::Vector3;
+using oce::testing::distance;
+
+constexpr double G = 9.81;
+
+TEST(InverseDynamics, AViolatedConstraintDecaysCriticallyDamped) {
+  // A free sphere off its nail, moving: D(t) = (D0 + (D0' + D0/tau) t)
+  // e^(-t/tau) for each component.
+  oce::ID_Sphere Ball(2.0, 0.1, Vector3(0.3, -0.2, 0.1));
+  Ball.set_velocity(Vector3(0.5, 0.0, -1.0));
+  oce::ID_Nail Nail(Vector3(0, 0, 0));
+  oce::ID_Point Centre(Vector3(), Ball);
+  oce::InverseDynamics System;
+  System.add_body(Ball);
+  auto &C = System.PointToNail(Nail, Centre);
+  const double Tau = 0.1;
+  C.setTau(Tau);
+  const Vector3 D0(0.3, -0.2, 0.1), V0(0.5, 0.0, -1.0);
+  double Worst = 0;
+  System.simulate(0.0, 1.0, 0.01, [&](double T) {
+    Vector3 Expected = (D0 + (V0 + D0 / Tau) * T) * std::exp(-T / Tau);
+    Worst = std::max(Worst, distance(Vector3(System.deviation(C)), Expected));
+  });
+  EXPECT_LT(Worst, 0.01 * magnitude(D0)); // within 1 %
+}
+
+/// The thesis's box pendulum: 0.5 x 0.05 x 0.05 m, 1 kg, nailed at one end,
+/// released horizontal.
+struct Pendulum {
+  oce::ID_Box Box{1.0, Vector3(0.5, 0.05, 0.05), Vector3(0.25, 0, 0)};
+  oce::ID_Nail Nail{Vector3(0, 0, 0)};
+  oce::ID_Point End{Vector3(-0.25, 0, 0), Box};
+  oce::Field_Force Gravity{Vector3(0, 0, -G)};
+  oce::InverseDynamics System;
+  Pendulum() {
+    Box.add_force(Gravity);
+    System.add_body(Box);
+    System.PointToNail(Nail, End);
+  }
+};
+
+TEST(InverseDynamics, PhysicalPendulumPeriodAndEnergy) {
+  Pendulum P;
+  // Half-periods from the sign changes of the centre's x velocity.
+  std::vector<double> Turns;
+  double LastT = 0, LastVx = 0;
+  double E0 = P.System.energy(), WorstE = 0;
+  const double Scale = 1.0 * G * 0.25; // the energy of the drop to the bottom
+  P.System.simulate(0.0, 10.0, 1e-3, [&](double T) {
+    double Vx = P.Box.velocity().x();
+    if (T > 0.1 && LastVx != 0 && (Vx > 0) != (LastVx > 0))
+      Turns.push_back(LastT + (T - LastT) * LastVx / (LastVx - Vx));
+    LastT = T;
+    LastVx = Vx;
+    WorstE = std::max(WorstE, std::fabs(P.System.energy() - E0) / Scale);
+  });
+  ASSERT_GE(Turns.size(), 4u);
+  double Period = Turns[2] - Turns[0];
+  EXPECT_NEAR(Period / 1.368782, 1.0, 1e-4);
+  EXPECT_LE(WorstE, 1e-4);
+  // The nail holds.
+  EXPECT_LT(distance(P.End.world(), P.Nail.position()), 1e-6);
+}
+
+TEST(InverseDynamics, FreeRigidBodyTumblesAboutItsMiddleAxis) {
+  Eigen::Matrix3d I = Eigen::Vector3d(1, 2, 3).asDiagonal();
+  oce::ID_RigidBody Body(1.0, I);
+  Body.set_omega(Vector3(1e-3, 2, 1e-3));
+  oce::InverseDynamics System;
+  System.add_body(Body);
+  const double L0 = magnitude(Body.angularMomentum());
+  int SignChanges = 0;
+  double Last = Body.omega().y(), WorstL = 0;
+  // The body's own angular velocity (in body axes) for the sign of w_y.
+  auto OmegaBody = [&Body] {
+    return Body.orientation().inverse().rotate(Body.omega());
+  };
+  Last = OmegaBody().y();
+  System.simulate(0.0, 100.0, 0.01, [&](double) {
+    double Wy = OmegaBody().y();
+    if ((Wy > 0) != (Last > 0))
+      ++SignChanges;
+    Last = Wy;
+    WorstL = std::max(WorstL,
+                      std::fabs(magnitude(Body.angularMomentum()) - L0) / L0);
+  });
+  EXPECT_EQ(SignChanges, 7);
+  EXPECT_LE(WorstL, 1e-6);
+}
+
+TEST(InverseDynamics, PointTracksItsPath) {
+  // A sphere pulled along a circle of radius 0.5 m in 2 s, starting on it.
+  std::vector<Vector3> Points;
+  std::vector<double> Times;
+  for (int K = 0; K <= 8; ++K) {
+    double A = 2 * M_PI * K / 8;
+    Points.push_back(Vector3(0.5 * std::cos(A), 0.5 * std::sin(A), 0));
+    Times.push_back(2.0 * K / 8);
+  }
+  oce::BezPath Path(Points, Times);
+  oce::ID_Sphere Ball(1.0, 0.05, Path.position(0));
+  Ball.set_velocity(Path.derivative(0, 1));
+  oce::ID_Point Centre(Vector3(), Ball);
+  oce::Field_Force Gravity(Vector3(0, 0, -G));
+  Ball.add_force(Gravity);
+  oce::InverseDynamics System;
+  System.add_body(Ball);
+  System.PointToPath(Centre, Path);
+  double Worst = 0;
+  System.simulate(0.0, 2.0, 0.01, [&](double T) {
+    Worst = std::max(Worst, distance(Centre.world(), Path.position(T)));
+  });
+  EXPECT_LE(Worst, 1e-6);
+}
+
+TEST(InverseDynamics, RedundantConstraintsRunWithoutNaNAndWarn) {
+  Pendulum P;
+  P.System.PointToNail(P.Nail, P.End); // the same point nailed twice
+  std::vector<std::string> Seen;
+  P.System.onWarning([&Seen](const std::string &W) { Seen.push_back(W); });
+  P.System.simulate(0.0, 1.0, 0.01);
+  EXPECT_TRUE(P.Box.cm().eigen().allFinite());
+  EXPECT_LT(distance(P.End.world(), P.Nail.position()), 1e-6);
+  ASSERT_FALSE(Seen.empty());
+  EXPECT_NE(Seen[0].find("PointToNail"), std::string::npos) << Seen[0];
+  EXPECT_GT(P.System.statistics().LeastSquares, 0);
+}
+
+TEST(InverseDynamics, ConflictingConstraintsAreALeastSquaresCompromise) {
+  Pendulum P;
+  oce::ID_Nail Other(Vector3(0.0, 0.1, 0.0));
+  P.System.PointToNail(Other, P.End); // the same point, another nail
+  P.System.onWarning([](const std::string &) {});
+  P.System.simulate(0.0, 1.0, 0.01);
+  EXPECT_TRUE(P.Box.cm().eigen().allFinite());
+  // The point settles between the two nails.
+  EXPECT_LT(distance(P.End.world(), Vector3(0, 0.05, 0)), 0.02);
+}
+
+TEST(InverseDynamics, UserDeviationWithDerivativesByAD) {
+  // A ball on a massless rod of length 0.5 to a nail at the origin, as a
+  // deviation |p - n| - L: a spherical pendulum swinging around.
+  oce::ID_Sphere Ball(1.0, 0.02, Vector3(0.5, 0, 0));
+  Ball.set_velocity(Vector3(0, 1.5, 0));
+  oce::Field_Force Gravity(Vector3(0, 0, -G));
+  Ball.add_force(Gravity);
+  oce::ID_Point Centre(Vector3(), Ball);
+  auto Rod = [](const auto &Z) {
+    using T = typename std::decay_t<decltype(Z)>::Scalar;
+    oce::VectorX<T> D(1);
+    D[0] = sqrt(Z[0] * Z[0] + Z[1] * Z[1] + Z[2] * Z[2]) - 0.5;
+    return D;
+  };
+  oce::InverseDynamics System;
+  System.add_body(Ball);
+  auto &C = System.add_constraint(
+      std::make_unique<oce::DeviationConstraint<decltype(Rod)>>(
+          "rod", std::vector<oce::ID_Point *>{&Centre}, 1, Rod));
+  double Worst = 0, E0 = System.energy(), WorstE = 0;
+  System.simulate(0.0, 5.0, 0.01, [&](double) {
+    Worst = std::max(Worst, std::fabs(System.deviation(C)[0]));
+    WorstE = std::max(WorstE, std::fabs(System.energy() - E0));
+  });
+  // Without the curvature term (v^T D_pp v) the rod would stretch by
+  // centimetres; with it the deviation stays at the integrator's error.
+  EXPECT_LT(Worst, 1e-6);
+  EXPECT_LT(WorstE / (1.0 * G * 0.5), 1e-4);
+}
+
+TEST(InverseDynamics, FlexibleCubeHangsFromANail) {
+  oce::ID_FBody Cube(1.0, Vector3(0, 0, -1), Vector3(1, 1, 0), 3, 3, 3, 300.0,
+                     0.5);
+  oce::Field_Force Gravity(Vector3(0, 0, -G));
+  Cube.add_force(Gravity);
+  oce::ID_Nail Nail(Vector3(0, 0, 0));
+  oce::ID_Point Corner(Vector3(0, 0, 0), Cube); // a rest-shape corner
+  oce::InverseDynamics System;
+  System.add_body(Cube);
+  System.PointToNail(Nail, Corner);
+  EXPECT_EQ(Cube.springs().size(), 8u * 28u);
+  System.simulate(0.0, 2.0, 0.01);
+  for (int N = 0; N < Cube.nodeCount(); ++N)
+    ASSERT_TRUE(Cube.nodePosition(N).eigen().allFinite());
+  EXPECT_LT(distance(Corner.world(), Nail.position()), 1e-6);
+  // It hangs: the far corner fell below the nail.
+  EXPECT_LT(Cube.nodePosition(Cube.node(2, 2, 2)).z(), -0.1);
+}
+
+TEST(InverseDynamics, RigidAndFlexibleBodiesMix) {
+  // Thesis fig. 8.3: a cylinder pendulum nailed at one end, a flexible
+  // cube hanging from its free end.
+  oce::ID_Cylinder Rod(1.0, 0.03, Vector3(0, 0, 0), Vector3(0.6, 0, 0));
+  oce::ID_FBody Cube(0.5, Vector3(0.5, -0.1, -0.2), Vector3(0.7, 0.1, 0.0), 2,
+                     2, 2, 200.0, 0.2);
+  oce::Field_Force Gravity(Vector3(0, 0, -G));
+  Rod.add_force(Gravity);
+  Cube.add_force(Gravity);
+  oce::ID_Nail Nail(Vector3(0, 0, 0));
+  oce::ID_Point RodStart(Rod.end1(), Rod), RodEnd(Rod.end2(), Rod);
+  oce::ID_Point CubeTop(Vector3(0.6, 0.0, 0.0), Cube);
+  oce::InverseDynamics System;
+  System.add_body(Rod);
+  System.add_body(Cube);
+  System.PointToNail(Nail, RodStart);
+  System.PointToPoint(RodEnd, CubeTop);
+  System.simulate(0.0, 2.0, 0.01);
+  EXPECT_LT(distance(RodStart.world(), Nail.position()), 1e-5);
+  EXPECT_LT(distance(RodEnd.world(), CubeTop.world()), 1e-5);
+  EXPECT_LT(Rod.cm().z(), -0.05); // it swung down
+}
+
+TEST(InverseDynamics, BadSetUpIsAnError) {
+  oce::InverseDynamics Empty;
+  EXPECT_THROW(Empty.simulate(0, 1, 0.1), oce::Error);
+  oce::ID_Sphere A(1.0, 0.1, Vector3()), B(1.0, 0.1, Vector3(1, 0, 0));
+  oce::ID_Point PB(Vector3(), B);
+  oce::ID_Nail N{Vector3()};
+  oce::InverseDynamics System;
+  System.add_body(A);
+  System.PointToNail(N, PB); // B was never added
+  EXPECT_THROW(System.simulate(0, 1, 0.1), oce::Error);
+  EXPECT_THROW(oce::ID_Sphere(-1.0, 0.1, Vector3()), oce::Error);
+  EXPECT_THROW(System.add_body(A), oce::Error);
+}
+
+} // namespace
