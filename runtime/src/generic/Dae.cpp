@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <sstream>
 
 namespace oce {
@@ -48,6 +49,16 @@ struct GenericDae::Impl {
   int N = 0, RootCount = 0;
   Eigen::VectorXd YIn, YpIn, R, GOut;
   Eigen::MatrixXd J;
+  /// What a user function threw inside IDA: rethrown once IDA returns.
+  std::exception_ptr Thrown;
+
+  void rethrowUserException() {
+    if (Thrown) {
+      std::exception_ptr E = Thrown;
+      Thrown = nullptr;
+      std::rethrow_exception(E);
+    }
+  }
 
   ~Impl() {
     if (Mem)
@@ -71,41 +82,58 @@ Eigen::Map<Eigen::VectorXd> view(N_Vector V) {
                                      N_VGetLength_Serial(V));
 }
 
+/// Runs a user callback inside IDA: an exception is kept for rethrowing and
+/// turned into an unrecoverable failure (it must not unwind through C).
+template <typename Body> int guarded(GenericDae::Impl *P, Body &&B) {
+  try {
+    return B();
+  } catch (...) {
+    P->Thrown = std::current_exception();
+    return -1;
+  }
+}
+
 int residual(realtype T, N_Vector Y, N_Vector Yp, N_Vector R, void *Data) {
   auto *P = static_cast<GenericDae::Impl *>(Data);
-  P->YIn = view(Y);
-  P->YpIn = view(Yp);
-  P->R.setZero(P->N);
-  (*P->Fn)(T, P->YIn, P->YpIn, P->R);
-  if (P->R.size() != P->N)
-    return -1; // unrecoverable: F resized its output
-  view(R) = P->R;
-  return P->R.allFinite() ? 0 : 1; // 1: recoverable, IDA retries
+  return guarded(P, [&] {
+    P->YIn = view(Y);
+    P->YpIn = view(Yp);
+    P->R.setZero(P->N);
+    (*P->Fn)(T, P->YIn, P->YpIn, P->R);
+    if (P->R.size() != P->N)
+      return -1; // unrecoverable: F resized its output
+    view(R) = P->R;
+    return P->R.allFinite() ? 0 : 1; // 1: recoverable, IDA retries
+  });
 }
 
 int jacobianCallback(realtype T, realtype Cj, N_Vector Y, N_Vector Yp, N_Vector,
                      SUNMatrix J, void *Data, N_Vector, N_Vector, N_Vector) {
   auto *P = static_cast<GenericDae::Impl *>(Data);
-  P->YIn = view(Y);
-  P->YpIn = view(Yp);
-  (*P->Jac)(T, Cj, P->YIn, P->YpIn, P->J);
-  if (P->J.rows() != P->N || P->J.cols() != P->N)
-    return -1;
-  Eigen::Map<Eigen::MatrixXd>(SM_DATA_D(J), P->N, P->N) = P->J;
-  return P->J.allFinite() ? 0 : 1;
+  return guarded(P, [&] {
+    P->YIn = view(Y);
+    P->YpIn = view(Yp);
+    (*P->Jac)(T, Cj, P->YIn, P->YpIn, P->J);
+    if (P->J.rows() != P->N || P->J.cols() != P->N)
+      return -1;
+    Eigen::Map<Eigen::MatrixXd>(SM_DATA_D(J), P->N, P->N) = P->J;
+    return P->J.allFinite() ? 0 : 1;
+  });
 }
 
 int roots(realtype T, N_Vector Y, N_Vector Yp, realtype *G, void *Data) {
   auto *P = static_cast<GenericDae::Impl *>(Data);
-  P->YIn = view(Y);
-  P->YpIn = view(Yp);
-  P->GOut.setZero(P->RootCount);
-  (*P->Gn)(T, P->YIn, P->YpIn, P->GOut);
-  if (P->GOut.size() != P->RootCount)
-    return -1;
-  for (Eigen::Index I = 0; I < P->GOut.size(); ++I)
-    G[I] = P->GOut[I];
-  return 0;
+  return guarded(P, [&] {
+    P->YIn = view(Y);
+    P->YpIn = view(Yp);
+    P->GOut.setZero(P->RootCount);
+    (*P->Gn)(T, P->YIn, P->YpIn, P->GOut);
+    if (P->GOut.size() != P->RootCount)
+      return -1;
+    for (Eigen::Index I = 0; I < P->GOut.size(); ++I)
+      G[I] = P->GOut[I];
+    return 0;
+  });
 }
 
 void handler(int, const char *, const char *Function, char *Msg, void *Data) {
@@ -362,6 +390,11 @@ void GenericDae::calculateInitialValues(double TNext) {
   int Mode = Init == DaeInitialization::GivenDerivatives ? IDA_Y_INIT
                                                          : IDA_YA_YDP_INIT;
   int Flag = IDACalcIC(P->Mem, Mode, TNext);
+  if (P->Thrown) {
+    std::exception_ptr E = P->Thrown;
+    P.reset();
+    std::rethrow_exception(E);
+  }
   if (Flag < 0) {
     long Pivot = 0;
     long LinFlag = 0;
@@ -436,6 +469,7 @@ bool GenericDae::solve(double &T, Eigen::VectorXd &Y, Eigen::VectorXd &Yp) {
     return false;
   realtype Reached = CurrentT;
   int Flag = IDASolve(P->Mem, T, &Reached, P->Y, P->Yp, IDA_NORMAL);
+  P->rethrowUserException();
   if (Flag < 0) {
     double H = 0;
     int Order = 0;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -419,6 +420,18 @@ TEST(GenericDae, BadInputIsAnError) {
   Bad.setInitialization(DaeInitialization::Consistent);
   std::string What = messageOf(Bad, VectorXd::Ones(1), VectorXd::Ones(1), 1.0);
   EXPECT_NE(What.find("F returned NaN or Inf"), std::string::npos) << What;
+  // F that throws: its exception comes out of solve, through IDA.
+  GenericDae Throws(
+      1, 0.0,
+      [](double T, const VectorXd &Y, const VectorXd &Yp, VectorXd &R) {
+        if (T > 0.5)
+          throw std::domain_error("F undefined after t = 0.5");
+        R.resize(1);
+        R << Yp[0] + Y[0];
+      },
+      1e-6);
+  VectorXd One = VectorXd::Ones(1), Zero = VectorXd::Zero(1);
+  EXPECT_THROW(Throws.solveTo(1.0, One, Zero), std::domain_error);
 }
 
 } // namespace
