@@ -10,6 +10,7 @@ add_library(oce_runtime
   src/generic/Dae.cpp
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
+  src/generic/Roots.cpp
   src/numerical/Libraries.cpp
   src/structuring/Frame.cpp
   src/structuring/Path.cpp

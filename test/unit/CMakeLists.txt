@@ -7,6 +7,7 @@ add_executable(oce_runtime_tests
   runtime/RotationTest.cpp
   runtime/OdeTest.cpp
   runtime/DaeTest.cpp
+  runtime/RootsTest.cpp
   runtime/FrameTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
