@@ -8,8 +8,10 @@ add_library(oce_runtime
   src/approaches/InverseDynamics.cpp
   src/core/Object.cpp
   src/core/StateArchive.cpp
+  src/generic/Dae.cpp
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
+  src/generic/Roots.cpp
   src/mathspec/Body.cpp
   src/mathspec/Constraint.cpp
   src/mathspec/FlexibleBody.cpp
