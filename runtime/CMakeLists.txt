@@ -9,6 +9,7 @@ add_library(oce_runtime
   src/core/StateArchive.cpp
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
+  src/generic/Optimize.cpp
   src/numerical/Libraries.cpp
   src/structuring/Frame.cpp
   src/structuring/Path.cpp

@@ -6,6 +6,7 @@ add_executable(oce_runtime_tests
   runtime/LinearSystemTest.cpp
   runtime/RotationTest.cpp
   runtime/OdeTest.cpp
+  runtime/OptimizeTest.cpp
   runtime/FrameTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp

@@ -14,6 +14,7 @@
 #include "oce/core/StateArchive.h"
 #include "oce/generic/LinearSystem.h"
 #include "oce/generic/Ode.h"
+#include "oce/generic/Optimize.h"
 #include "oce/numerical/Libraries.h"
 #include "oce/structuring/AutoDiff.h"
 #include "oce/structuring/Frame.h"
