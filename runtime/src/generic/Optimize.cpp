@@ -5,8 +5,8 @@
 // first. Ceres methods see the objective (or the residuals) only; NLopt
 // methods see the objective and the stacked rows, rewritten in NLopt's form
 // g(x) <= 0 and h(x) = 0. Whatever a library reports, the answer is checked
-// here: finite, feasible to ConstraintTolerance, and, when NLopt stopped for
-// roundoff, first-order optimal; otherwise OptimizationError.
+// here: finite, feasible to ConstraintTolerance and first-order optimal to
+// StationarityTolerance; otherwise OptimizationError.
 //
 //===----------------------------------------------------------------------===//
 
@@ -207,6 +207,8 @@ public:
   VectorXd CLower, CUpper;        ///< of the stacked constraint rows
   long FunctionEvaluations = 0, GradientEvaluations = 0;
   std::exception_ptr Failure;
+  /// |grad F|, largest component, at the start: the scale of stationarity.
+  double StartGradient = 0.0;
 
   Eigen::Index rows() const { return CLower.size(); }
 
@@ -262,9 +264,10 @@ public:
   /// The largest violation of a bound or a constraint row at X.
   double violation(const VectorXd &X);
 
-  /// The first-order (KKT) residual at X, relative to max(1, |grad F|):
-  /// what of grad F the gradients of the constraints active within
-  /// Active (relative) do not explain by multipliers of the right sign.
+  /// The first-order (KKT) residual at X: what of grad F the gradients of
+  /// the constraints active within Active (relative) do not explain by
+  /// multipliers of the right sign, relative to the larger |grad F| at X
+  /// and at the start.
   double stationarity(const VectorXd &X, double ActiveTolerance);
 
 private:
@@ -414,7 +417,9 @@ double Lowered::stationarity(const VectorXd &X, double Active) {
     for (Eigen::Index I = 0; I < rows(); ++I)
       add(J.row(I).transpose(), C[I], CLower[I], CUpper[I]);
   }
-  const double Scale = std::max(1.0, G.lpNorm<Eigen::Infinity>());
+  const double Scale = std::max(G.lpNorm<Eigen::Infinity>(), StartGradient);
+  if (!(Scale > 0))
+    return std::isnan(Scale) ? kInfinity : 0.0; // grad F = 0 at X
   if (Columns.empty())
     return G.lpNorm<Eigen::Infinity>() / Scale;
   MatrixXd M(N, static_cast<Eigen::Index>(Columns.size()));
@@ -437,6 +442,7 @@ double Lowered::stationarity(const VectorXd &X, double Active) {
 struct Outcome {
   bool Converged = false;
   bool LimitReached = false; ///< MaxIterations or MaxEvaluations
+  bool RoundoffStop = false; ///< NLopt: Converged means "if it checks out"
   std::string Status;        ///< the library's reason, in words
   int Iterations = -1;
 };
@@ -534,6 +540,13 @@ private:
   Lowered &L;
 };
 
+/// Ceres's message without its closing full stop.
+std::string ceresMessage(std::string M) {
+  while (!M.empty() && (M.back() == '.' || M.back() == ' '))
+    M.pop_back();
+  return M;
+}
+
 std::string ceresReason(ceres::TerminationType T, const std::string &Message,
                         const OptimizationOptions &O, int Iterations) {
   if (T == ceres::NO_CONVERGENCE)
@@ -582,9 +595,10 @@ Outcome solveTrustRegion(Lowered &L, VectorXd &X, OptimizationMethod M,
   R.Iterations = S.num_successful_steps + S.num_unsuccessful_steps;
   R.Converged = S.termination_type == ceres::CONVERGENCE;
   R.LimitReached = S.termination_type == ceres::NO_CONVERGENCE;
+  const std::string Message = ceresMessage(S.message);
   R.Status = R.Converged
-                 ? "converged: " + S.message
-                 : ceresReason(S.termination_type, S.message, O, R.Iterations);
+                 ? "converged: " + Message
+                 : ceresReason(S.termination_type, Message, O, R.Iterations);
   return R;
 }
 
@@ -629,15 +643,6 @@ Outcome runTrustRegion(Lowered &L, VectorXd &X, OptimizationMethod M,
   if (!Fixed.empty())
     Total.Status += " (with " + std::to_string(Fixed.size()) +
                     " variable(s) held on their bounds)";
-  if (Total.Converged && Bounded) {
-    double K = L.stationarity(X, std::sqrt(O.ConstraintTolerance));
-    if (!(K <= O.StationarityTolerance)) {
-      Total.Converged = false;
-      Total.Status += ", but the first-order conditions do not hold "
-                      "(residual " +
-                      str(K) + " > StationarityTolerance)";
-    }
-  }
   return Total;
 }
 
@@ -658,6 +663,11 @@ Outcome runLineSearch(Lowered &L, VectorXd &X, OptimizationMethod M,
     SO.line_search_direction_type = ceres::LBFGS;
     break;
   }
+  // Oren's scaling of the initial inverse Hessian (gamma = s'y / y'y, as
+  // in Nocedal and Wright) instead of Ceres's identity: on the chained
+  // Rosenbrock function in 10 variables L-BFGS takes 76 iterations with it
+  // and 1015 without.
+  SO.use_approximate_eigenvalue_bfgs_scaling = true;
   SO.max_num_iterations = O.MaxIterations;
   SO.function_tolerance = O.FunctionTolerance;
   SO.parameter_tolerance = O.ParameterTolerance;
@@ -675,9 +685,10 @@ Outcome runLineSearch(Lowered &L, VectorXd &X, OptimizationMethod M,
       S.iterations.empty() ? 0 : static_cast<int>(S.iterations.size()) - 1;
   R.Converged = S.termination_type == ceres::CONVERGENCE;
   R.LimitReached = S.termination_type == ceres::NO_CONVERGENCE;
+  const std::string Message = ceresMessage(S.message);
   R.Status = R.Converged
-                 ? "converged: " + S.message
-                 : ceresReason(S.termination_type, S.message, O, R.Iterations);
+                 ? "converged: " + Message
+                 : ceresReason(S.termination_type, Message, O, R.Iterations);
   return R;
 }
 
@@ -843,7 +854,9 @@ Outcome runNlopt(Lowered &L, VectorXd &X, OptimizationMethod M,
                str(O.ParameterTolerance) + " (NLOPT_XTOL_REACHED)";
     break;
   case NLOPT_ROUNDOFF_LIMITED:
-    // Decided below from the first-order conditions.
+    // An answer only if minimize()'s checks (feasible, first order) pass.
+    R.Converged = true;
+    R.RoundoffStop = true;
     R.Status = "stopped because roundoff limited its progress "
                "(NLOPT_ROUNDOFF_LIMITED)";
     break;
@@ -869,19 +882,6 @@ Outcome runNlopt(Lowered &L, VectorXd &X, OptimizationMethod M,
                       "that cannot all be satisfied"
                     : "");
     break;
-  }
-  if (Result == NLOPT_ROUNDOFF_LIMITED && X.allFinite() &&
-      L.violation(X) <= O.ConstraintTolerance) {
-    double K = L.stationarity(X, std::sqrt(O.ConstraintTolerance));
-    if (K <= O.StationarityTolerance) {
-      R.Converged = true;
-      R.Status += "; accepted: feasible, and the first-order conditions "
-                  "hold to " +
-                  str(K);
-    } else {
-      R.Status +=
-          "; the first-order conditions do not hold (residual " + str(K) + ")";
-    }
   }
   return R;
 }
@@ -939,6 +939,12 @@ OptimizationResult minimize(const OptimizationProblem &P, VectorXd &X,
   VectorXd Y =
       X.cwiseMax(P.lowerBounds()).cwiseMin(P.upperBounds()); // onto bounds
   Lowered L(P, Y);
+  {
+    VectorXd G0;
+    L.objective(Y, &G0);
+    L.FunctionEvaluations = L.GradientEvaluations = 0;
+    L.StartGradient = G0.lpNorm<Eigen::Infinity>();
+  }
   Outcome Out;
   if (M == OptimizationMethod::LevenbergMarquardt ||
       M == OptimizationMethod::Dogleg)
@@ -969,6 +975,18 @@ OptimizationResult minimize(const OptimizationProblem &P, VectorXd &X,
                      str(O.ConstraintTolerance) + " (" + Out.Status + ")",
                  "the constraints may be inconsistent; check them, or start "
                  "from a feasible point");
+  const double K = L.stationarity(Y, std::sqrt(O.ConstraintTolerance));
+  if (!(K <= O.StationarityTolerance))
+    notConverged(L, M, Y,
+                 "stopped short of a first-order optimum: stationarity " +
+                     str(K) + " > StationarityTolerance " +
+                     str(O.StationarityTolerance) + " (" + Out.Status + ")",
+                 "tighten FunctionTolerance or ParameterTolerance so that "
+                 "it does not stop early, start nearer, or name another "
+                 "method (a badly scaled problem may need a looser "
+                 "StationarityTolerance)");
+  if (Out.RoundoffStop)
+    Out.Status += "; accepted: feasible and first-order optimal to " + str(K);
 
   OptimizationResult R;
   R.X = Y;
@@ -979,7 +997,7 @@ OptimizationResult minimize(const OptimizationProblem &P, VectorXd &X,
   R.FunctionEvaluations = L.FunctionEvaluations;
   R.GradientEvaluations = L.GradientEvaluations;
   R.ConstraintViolation = V;
-  R.Stationarity = L.stationarity(Y, std::sqrt(O.ConstraintTolerance));
+  R.Stationarity = K;
   R.Status = Out.Status;
   X = Y;
   return R;

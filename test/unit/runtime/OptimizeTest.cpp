@@ -73,6 +73,22 @@ auto ExtendedRosenbrock = [](const auto &X) {
   return R.squaredNorm();
 };
 
+// The chained (coupled) Rosenbrock function in n variables, minimum 0 at
+// ones, from (-1.2, 1, -1.2, 1, ...).
+auto ChainedRosenbrockResiduals = [](const auto &X) {
+  using T = typename std::decay_t<decltype(X)>::Scalar;
+  oce::VectorX<T> R(2 * (X.size() - 1));
+  for (Eigen::Index I = 0; I + 1 < X.size(); ++I) {
+    R[2 * I] = 10.0 * (X[I + 1] - X[I] * X[I]);
+    R[2 * I + 1] = 1.0 - X[I];
+  }
+  return R;
+};
+auto ChainedRosenbrock = [](const auto &X) {
+  auto R = ChainedRosenbrockResiduals(X);
+  return R.squaredNorm();
+};
+
 VectorXd extendedStart(int N) {
   VectorXd X(N);
   for (int I = 0; I < N; ++I)
@@ -242,6 +258,20 @@ TEST(Optimize, ExtendedRosenbrockInTenVariables) {
     OptimizationResult R = oce::minimize(*P, X);
     EXPECT_LT(distance(X, VectorXd::Ones(N)), 1e-6) << P->describe();
     EXPECT_LT(R.Objective, 1e-12) << P->describe();
+  }
+}
+
+TEST(Optimize, ChainedRosenbrockInTenVariables) {
+  const int N = 10;
+  OptimizationProblem Scalar(N), Squares(N);
+  Scalar.setObjective(ChainedRosenbrock);
+  Squares.setResiduals(ChainedRosenbrockResiduals);
+  for (OptimizationProblem *P : {&Scalar, &Squares}) {
+    VectorXd X = extendedStart(N);
+    OptimizationResult R = oce::minimize(*P, X);
+    EXPECT_LT(distance(X, VectorXd::Ones(N)), 1e-6) << P->describe();
+    EXPECT_LT(R.Objective, 1e-12) << P->describe();
+    EXPECT_LT(R.Iterations, 200) << P->describe();
   }
 }
 
@@ -597,6 +627,28 @@ TEST(Optimize, AnIterationLimitIsAnErrorWithTheLastIterate) {
     EXPECT_GT(distance(E.lastIterate(), vec({1.0, 1.0})), 1e-3);
   }
   EXPECT_EQ(X, rosenbrockStart());
+}
+
+// A loose tolerance lets the library stop early and call it convergence;
+// minimize() checks the first-order conditions and says so instead.
+TEST(Optimize, AStopShortOfAFirstOrderPointIsAnError) {
+  OptimizationProblem P(2);
+  P.setObjective(Rosenbrock);
+  OptimizationOptions O;
+  O.FunctionTolerance = 1e-2;
+  O.ParameterTolerance = 1e-2;
+  for (OptimizationMethod M :
+       {OptimizationMethod::LBFGS, OptimizationMethod::SLSQP}) {
+    VectorXd X = rosenbrockStart();
+    try {
+      oce::minimize(P, X, M, O);
+      FAIL() << oce::methodName(M) << " returned an answer";
+    } catch (const OptimizationError &E) {
+      EXPECT_NE(std::string(E.what()).find("stopped short of a first-order"),
+                std::string::npos)
+          << E.what();
+    }
+  }
 }
 
 TEST(Optimize, AnEvaluationLimitIsAnError) {

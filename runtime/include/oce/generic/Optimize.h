@@ -94,15 +94,14 @@ struct OptimizationOptions {
   /// A constraint is satisfied when violated by at most this (absolute);
   /// an answer that violates any constraint by more is an error.
   double ConstraintTolerance = 1e-8;
-  /// Where a library's stop does not prove convergence (Ceres trust region
-  /// with bounds, NLopt stopped by roundoff), the first-order conditions
-  /// must hold to this: the largest component of grad F that multipliers
-  /// of the right sign on the active constraints' gradients leave
-  /// unexplained, relative to max(1, |grad F|).
-  double StationarityTolerance = 1e-6;
+  /// An answer must be first-order optimal to this, whatever the library
+  /// reported: the largest component of grad F that multipliers of the
+  /// right sign on the active constraints' gradients leave unexplained,
+  /// relative to the larger |grad F| at the answer and at the start.
+  double StationarityTolerance = 1e-4;
 };
 
-/// What minimize() found: always a converged, feasible point.
+/// What minimize() found: always a converged, feasible, first-order point.
 struct OptimizationResult {
   Eigen::VectorXd X;      ///< the minimiser
   double Objective = 0.0; ///< F(X) (1/2 |r|^2 for least squares)
@@ -115,8 +114,7 @@ struct OptimizationResult {
   long FunctionEvaluations = 0; ///< evaluations of F (or of r)
   long GradientEvaluations = 0; ///< evaluations of F's gradient (r's Jacobian)
   double ConstraintViolation = 0.0; ///< the largest, at X (absolute)
-  /// The first-order residual at X, as StationarityTolerance measures it
-  /// (reported for every method, checked only where that option says).
+  /// The first-order residual at X, as StationarityTolerance measures it.
   double Stationarity = 0.0;
   std::string Status; ///< why the method stopped, in words
 };
