@@ -28,8 +28,10 @@
 //   scalar objective, no constraints    Ceres line search L-BFGS
 //   anything else                       NLopt SLSQP
 //
-// A method that does not converge throws OptimizationError with what
-// happened; its last iterate is never returned as an answer.
+// Every answer is checked, whatever the library reported: finite, feasible
+// and first-order (KKT) optimal. A method that does not get there throws
+// OptimizationError with what happened; its last iterate is never returned
+// as an answer.
 //
 //===----------------------------------------------------------------------===//
 #ifndef OCE_GENERIC_OPTIMIZE_H
