@@ -11,6 +11,7 @@ add_library(oce_runtime
   src/generic/Dae.cpp
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
+  src/generic/Optimize.cpp
   src/generic/Roots.cpp
   src/mathspec/Body.cpp
   src/mathspec/Constraint.cpp

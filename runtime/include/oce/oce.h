@@ -16,6 +16,7 @@
 #include "oce/generic/Dae.h"
 #include "oce/generic/LinearSystem.h"
 #include "oce/generic/Ode.h"
+#include "oce/generic/Optimize.h"
 #include "oce/generic/Roots.h"
 #include "oce/mathspec/Body.h"
 #include "oce/mathspec/Constraint.h"
