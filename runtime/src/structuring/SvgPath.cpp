@@ -148,6 +148,7 @@ private:
     // A quadratic is the cubic with controls 2/3 of the way to its control.
     Vector3 From = Cur;
     cubicTo(From + 2.0 * (Q - From) / 3.0, End + 2.0 * (Q - End) / 3.0, End);
+    LastCubic = Cur; // an S after a quadratic reflects nothing
     LastQuad = Q;
   }
 

@@ -58,6 +58,19 @@ TEST(SvgPath, CurvesQuadraticsAndReflections) {
   EXPECT_NEAR(C.length(), 2 * 3.14159265358979, 2e-3);
 }
 
+TEST(SvgPath, SmoothCurvesReflectOnlyTheirOwnKind) {
+  // SVG 1.1, 8.3.6 and 8.3.7: S reflects the control of a previous C or S,
+  // T that of a previous Q or T; after any other command the reflected
+  // control is the current point. S after Q: first control (2, 0), so at
+  // u = 1/2 the cubic (2,0) (2,0) (3,1) (4,0) is at (2.625, 0.375).
+  oce::BezierSplinePath SQ = oce::parseSvgPathData("M0 0 Q1 1 2 0 S3 1 4 0");
+  EXPECT_LT(distance(SQ.position(1.5), Vector3(2.625, 0.375, 0)), 1e-15);
+  // T after C: control (2, 0); the quadratic (2,0) (2,0) (4,0) lies on the
+  // x axis and is at (2.5, 0) for u = 1/2.
+  oce::BezierSplinePath TC = oce::parseSvgPathData("M0 0 C0 1 1 1 2 0 T4 0");
+  EXPECT_LT(distance(TC.position(1.5), Vector3(2.5, 0, 0)), 1e-15);
+}
+
 TEST(SvgPath, CloseGoesBackToTheStart) {
   oce::BezierSplinePath P = oce::parseSvgPathData("M0 0 L1 0 L1 1 Z M5 5");
   EXPECT_EQ(P.segments(), 3u);
