@@ -63,6 +63,8 @@ double BezierSplinePath::length(double T) const {
 
 namespace {
 
+constexpr double Pi = 3.14159265358979323846;
+
 class SvgParser {
 public:
   explicit SvgParser(const std::string &D) : D(D) {}
@@ -110,17 +112,34 @@ private:
       ++Pos;
   }
 
-  double number() {
+  /// \p What names the number in messages ("the arc's rx").
+  double number(const char *What = nullptr) {
     skipSeparators();
+    const std::string Expected =
+        What ? std::string("expected a number (") + What + ")"
+             : std::string("expected a number");
     if (Pos >= D.size())
-      fail("expected a number");
+      fail(Expected);
     const char *Begin = D.c_str() + Pos;
     char *End = nullptr;
     double V = std::strtod(Begin, &End);
     if (End == Begin || !std::isfinite(V))
-      fail("expected a number");
+      fail(Expected);
     Pos += static_cast<size_t>(End - Begin);
     return V;
+  }
+
+  /// An arc's flag: the single character 0 or 1, which needs no separator
+  /// after it ("a1,1 0 00 1,1" is rx ry rotation large sweep x y).
+  bool flag(const char *What) {
+    skipSeparators();
+    if (Pos >= D.size())
+      fail(std::string("expected the ") + What + " (0 or 1)");
+    char C = D[Pos];
+    if (C != '0' && C != '1')
+      fail(std::string("the ") + What + " must be 0 or 1, not '" + C + "'");
+    ++Pos;
+    return C == '1';
   }
 
   Vector3 point(bool Relative) {
@@ -150,6 +169,73 @@ private:
     cubicTo(From + 2.0 * (Q - From) / 3.0, End + 2.0 * (Q - End) / 3.0, End);
     LastCubic = Cur; // an S after a quadratic reflects nothing
     LastQuad = Q;
+  }
+
+  /// An elliptical arc from Cur to End as cubics of at most 90 degrees each
+  /// (SVG 1.1 implementation notes F.6.5 and F.6.6).
+  void arcTo(double Rx, double Ry, double PhiDegrees, bool Large, bool Sweep,
+             const Vector3 &End) {
+    if (End == Cur) // F.6.2: an arc to its own start is omitted
+      return;
+    Rx = std::abs(Rx);
+    Ry = std::abs(Ry);
+    if (Rx == 0 || Ry == 0) { // F.6.2: a zero radius is a straight line
+      lineTo(End);
+      return;
+    }
+    const double Phi = PhiDegrees * Pi / 180.0;
+    const double CosPhi = std::cos(Phi), SinPhi = std::sin(Phi);
+    // F.6.5 step 1: the midpoint difference in the ellipse's axes.
+    const double Dx = (Cur.x() - End.x()) / 2, Dy = (Cur.y() - End.y()) / 2;
+    const double X1 = CosPhi * Dx + SinPhi * Dy;
+    const double Y1 = -SinPhi * Dx + CosPhi * Dy;
+    // F.6.6: radii too small to reach the end are scaled up until they do.
+    const double Lambda = (X1 * X1) / (Rx * Rx) + (Y1 * Y1) / (Ry * Ry);
+    if (Lambda > 1) {
+      Rx *= std::sqrt(Lambda);
+      Ry *= std::sqrt(Lambda);
+    }
+    // F.6.5 step 2: the centre in the ellipse's axes; the flags pick the
+    // side. (With scaled radii the root is 0 up to rounding.)
+    const double Rx2 = Rx * Rx, Ry2 = Ry * Ry;
+    const double Den = Rx2 * Y1 * Y1 + Ry2 * X1 * X1;
+    double Root = std::sqrt(
+        std::max(0.0, (Rx2 * Ry2 - Rx2 * Y1 * Y1 - Ry2 * X1 * X1) / Den));
+    if (Large == Sweep)
+      Root = -Root;
+    const double Cx1 = Root * Rx * Y1 / Ry, Cy1 = -Root * Ry * X1 / Rx;
+    // Step 3: the centre in user space.
+    const double Cx = CosPhi * Cx1 - SinPhi * Cy1 + (Cur.x() + End.x()) / 2;
+    const double Cy = SinPhi * Cx1 + CosPhi * Cy1 + (Cur.y() + End.y()) / 2;
+    // Step 4: the start angle and the swept angle, on the unit circle the
+    // ellipse is the image of.
+    const double Ux = (X1 - Cx1) / Rx, Uy = (Y1 - Cy1) / Ry;
+    const double Vx = (-X1 - Cx1) / Rx, Vy = (-Y1 - Cy1) / Ry;
+    const double Theta1 = std::atan2(Uy, Ux);
+    double Delta = std::atan2(Ux * Vy - Uy * Vx, Ux * Vx + Uy * Vy);
+    if (!Sweep && Delta > 0)
+      Delta -= 2 * Pi;
+    else if (Sweep && Delta < 0)
+      Delta += 2 * Pi;
+    // Cubics of at most 90 degrees: the unit circle's arc of angle h has
+    // controls at distance k = 4/3 tan(h/4) along the end tangents; the
+    // ellipse is its affine image, and so are the controls.
+    const int N = std::max(
+        1, static_cast<int>(std::ceil(std::abs(Delta) / (Pi / 2) - 1e-12)));
+    const double H = Delta / N, K = 4.0 / 3.0 * std::tan(H / 4);
+    auto Map = [&](double UnitX, double UnitY) {
+      double Ex = Rx * UnitX, Ey = Ry * UnitY;
+      return Vector3(Cx + CosPhi * Ex - SinPhi * Ey,
+                     Cy + SinPhi * Ex + CosPhi * Ey, 0);
+    };
+    for (int I = 0; I < N; ++I) {
+      const double A = Theta1 + I * H, B = A + H;
+      const double Ca = std::cos(A), Sa = std::sin(A);
+      const double Cb = std::cos(B), Sb = std::sin(B);
+      cubicTo(Map(Ca - K * Sa, Sa + K * Ca), Map(Cb + K * Sb, Sb - K * Cb),
+              I + 1 == N ? End : Map(Cb, Sb));
+    }
+    LastCubic = LastQuad = Cur; // an arc is neither C/S nor Q/T
   }
 
   void segment(char C) {
@@ -197,9 +283,16 @@ private:
       quadTo(Q, point(Rel));
       break;
     }
-    case 'A':
-      fail("elliptical arcs ('A') are not read yet; convert them to curves "
-           "(Inkscape: Path > Object to Path)");
+    case 'A': {
+      double Rx = number("the arc's rx"), Ry = number("the arc's ry");
+      double Rotation = number("the arc's x-axis rotation");
+      bool Large = flag("arc's large-arc flag");
+      bool Sweep = flag("arc's sweep flag");
+      double X = number("the arc's end x"), Y = number("the arc's end y");
+      arcTo(Rx, Ry, Rotation, Large, Sweep,
+            Rel ? Vector3(Cur.x() + X, Cur.y() + Y, 0) : Vector3(X, Y, 0));
+      break;
+    }
     default:
       fail(std::string("unknown command '") + C + "'");
     }

@@ -2,9 +2,10 @@
 //
 // Curves drawn in any vector editor (Inkscape, Illustrator, a browser) are
 // SVG path data: "M 0 0 C 10 0 20 10 20 20 L 40 20 Z". BezierSplinePath is
-// the exact piecewise cubic Bezier curve such data describe (lines and
-// quadratic segments raised to cubics exactly), segment i on t in [i, i+1],
-// in the plane z = 0 with SVG's own x and y.
+// the piecewise cubic Bezier curve such data describe (lines and quadratic
+// segments raised to cubics exactly, elliptical arcs approximated by cubics
+// of at most 90 degrees each), segment i on t in [i, i+1], in the plane
+// z = 0 with SVG's own x and y.
 //
 //===----------------------------------------------------------------------===//
 #ifndef OCE_STRUCTURING_SVGPATH_H
@@ -38,9 +39,14 @@ private:
   std::vector<Vector3> P;
 };
 
-/// Parses SVG path data (the 'd' attribute): M, L, H, V, C, S, Q, T, Z and
-/// their relative forms. Only the first subpath is taken; arcs (A) are an
-/// error. Errors name the offending character's offset.
+/// Parses SVG path data (the 'd' attribute): M, L, H, V, C, S, Q, T, A, Z
+/// and their relative forms. Only the first subpath is taken. An elliptical
+/// arc (A rx ry x-axis-rotation large-arc-flag sweep-flag x y) follows the
+/// SVG 1.1 implementation notes (F.6.5, F.6.6: radii too small are scaled
+/// up, a zero radius draws a line) and becomes ceil(|sweep| / 90 degrees)
+/// cubics with controls at 4/3 tan(h/4) of the radius along the tangents:
+/// off the ellipse by at most 2.7e-4 of its larger radius. Errors name the
+/// offending character's offset.
 BezierSplinePath parseSvgPathData(const std::string &Data);
 
 /// Reads a file holding either path data or an SVG document, whose first
