@@ -11,6 +11,7 @@ add_library(oce_runtime
   src/generic/Ode.cpp
   src/numerical/Libraries.cpp
   src/structuring/Frame.cpp
+  src/structuring/GeneralizedFrame.cpp
   src/structuring/Path.cpp
   src/structuring/Rotation.cpp
   src/structuring/SvgPath.cpp

@@ -9,7 +9,8 @@ add_executable(oce_runtime_tests
   runtime/FrameTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
-  runtime/AutoDiffTest.cpp)
+  runtime/AutoDiffTest.cpp
+  runtime/GeneralizedFrameTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 

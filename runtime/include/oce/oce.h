@@ -17,6 +17,7 @@
 #include "oce/numerical/Libraries.h"
 #include "oce/structuring/AutoDiff.h"
 #include "oce/structuring/Frame.h"
+#include "oce/structuring/GeneralizedFrame.h"
 #include "oce/structuring/Path.h"
 #include "oce/structuring/Rotation.h"
 #include "oce/structuring/SvgPath.h"
