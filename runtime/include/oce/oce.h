@@ -12,6 +12,7 @@
 #include "oce/core/Error.h"
 #include "oce/core/Object.h"
 #include "oce/core/StateArchive.h"
+#include "oce/generic/Annealing.h"
 #include "oce/generic/LinearSystem.h"
 #include "oce/generic/Ode.h"
 #include "oce/numerical/Libraries.h"
