@@ -22,6 +22,7 @@ add_library(oce_runtime
   src/sequencing/EventGraph.cpp
   src/sequencing/Subsystems.cpp
   src/structuring/Frame.cpp
+  src/structuring/GeneralizedFrame.cpp
   src/structuring/Path.cpp
   src/structuring/Rotation.cpp
   src/structuring/SvgPath.cpp
