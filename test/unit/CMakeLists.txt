@@ -13,11 +13,11 @@ add_executable(oce_runtime_tests
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp
-  runtime/AnnealingTest.cpp)
+  runtime/AnnealingTest.cpp
   runtime/EventGraphTest.cpp
   runtime/GeneralizedFrameTest.cpp
-  runtime/InverseDynamicsTest.cpp)
-  runtime/SubsystemsTest.cpp
+  runtime/InverseDynamicsTest.cpp
+  runtime/SubsystemsTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 
