@@ -17,7 +17,7 @@
 // PointToNail, PointToPoint and PointToPath are the thesis's built-ins, with
 // their derivatives written out; DeviationConstraint takes any deviation
 // function written for any scalar type and derives everything by automatic
-// differentiation (Ceres Jets; nested Jets for the curvature term).
+// differentiation (Ceres Jets; hyper-dual numbers for the curvature term).
 //
 //===----------------------------------------------------------------------===//
 #ifndef OCE_MATHSPEC_CONSTRAINT_H
@@ -26,8 +26,6 @@
 #include "oce/mathspec/Body.h"
 #include "oce/structuring/AutoDiff.h"
 #include "oce/structuring/Path.h"
-
-#include <ceres/jet.h>
 
 #include <Eigen/Core>
 
@@ -134,22 +132,12 @@ public:
                   std::to_string(rows()));
     Out.J = JZ.leftCols(N);
     Out.DDot = Out.J * Vel + JZ.col(N);
-    // z' = (v, 1); the curvature term z'^T D_zz z' is the mixed part of
-    // D(z + e1 z' + e2 z') with hyper-dual numbers.
-    using J1 = ceres::Jet<double, 1>;
-    using J2 = ceres::Jet<J1, 1>;
-    VectorX<J2> ZZ(N + 1);
-    for (Eigen::Index I = 0; I <= N; ++I) {
-      double Dir = I < N ? Vel[I] : 1.0;
-      ZZ[I].a = J1(Z[I]);
-      ZZ[I].a.v[0] = Dir;
-      ZZ[I].v[0] = J1(Dir);
-      ZZ[I].v[0].v[0] = 0.0;
-    }
-    VectorX<J2> R = detail::asVector<J2>(Deviation(std::as_const(ZZ)));
-    Out.Curvature.resize(rows());
-    for (int I = 0; I < rows(); ++I)
-      Out.Curvature[I] = R[I].v[0].v[0];
+    // z' = (v, 1), z'' = 0: the curvature term is z'^T D_zz z', the second
+    // derivative of D along the straight line z + s z'.
+    Eigen::VectorXd ZDot(N + 1), Value, First;
+    ZDot << Vel, 1.0;
+    curveDerivatives(Deviation, Z, ZDot, Eigen::VectorXd::Zero(N + 1), Value,
+                     First, Out.Curvature);
   }
 
 private:

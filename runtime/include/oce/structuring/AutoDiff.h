@@ -20,6 +20,10 @@
 // kJetStride columns, as Ceres's own DynamicAutoDiffCostFunction does, so any
 // size works with fixed-size Jets and no allocation per operation.
 //
+// Second derivatives along a curve (the acceleration terms of generalized
+// frames, the curvature terms of constraints) come from curveDerivatives(),
+// one evaluation on hyper-dual numbers (Eigen's AutoDiffScalar nested).
+//
 // A function written only for double (a std::function, a lambda taking
 // Eigen::VectorXd) cannot be differentiated that way; differentiate() then
 // falls back to central differences with Eigen's NumericalDiff and says so
@@ -34,33 +38,13 @@
 #include <ceres/jet.h>
 
 #include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
 #include <unsupported/Eigen/NumericalDiff>
 
 #include <algorithm>
 #include <string>
 #include <type_traits>
 #include <utility>
-
-// Ceres's Jet takes its own scalar on either side of + - * /; for a Jet of
-// Jets (second derivatives, as the constraints' curvature terms use) that
-// scalar is itself a Jet, so a double literal in a user's function would not
-// compile. These pass the double on as a Jet.
-namespace ceres {
-#define OCE_NESTED_JET_SCALAR_OPERATOR(op)                                     \
-  template <typename T, int M, int N>                                          \
-  inline Jet<Jet<T, M>, N> operator op(const Jet<Jet<T, M>, N> &F, T S) {      \
-    return F op Jet<T, M>(S);                                                  \
-  }                                                                            \
-  template <typename T, int M, int N>                                          \
-  inline Jet<Jet<T, M>, N> operator op(T S, const Jet<Jet<T, M>, N> &F) {      \
-    return Jet<T, M>(S) op F;                                                  \
-  }
-OCE_NESTED_JET_SCALAR_OPERATOR(+)
-OCE_NESTED_JET_SCALAR_OPERATOR(-)
-OCE_NESTED_JET_SCALAR_OPERATOR(*)
-OCE_NESTED_JET_SCALAR_OPERATOR(/)
-#undef OCE_NESTED_JET_SCALAR_OPERATOR
-} // namespace ceres
 
 namespace oce {
 
@@ -218,6 +202,46 @@ Differentiation differentiate(const F &Function, const Eigen::VectorXd &X,
     J.resize(Value.size(), X.size());
     Diff.df(X, J);
     return Differentiation::FiniteDifference;
+  }
+}
+
+/// A hyper-dual number: value, two first-order parts and their product's
+/// part, as a dual number whose parts are dual numbers.
+using HyperDual = Eigen::AutoDiffScalar<
+    Eigen::Matrix<Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>, 1, 1>>;
+
+/// F's value and its first two derivatives along the curve
+/// q(s) = Q + s V + s^2 / 2 A at s = 0: Value = F(Q), First = J V and
+/// Second = J A + V^T (d^2F/dq^2) V, exactly (one evaluation of F on
+/// hyper-dual numbers). F is written for any scalar type.
+template <typename F>
+void curveDerivatives(const F &Function, const Eigen::VectorXd &Q,
+                      const Eigen::VectorXd &V, const Eigen::VectorXd &A,
+                      Eigen::VectorXd &Value, Eigen::VectorXd &First,
+                      Eigen::VectorXd &Second) {
+  using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  using D1 = Eigen::Matrix<double, 1, 1>;
+  if (V.size() != Q.size() || A.size() != Q.size())
+    throw Error("oce::curveDerivatives: q, its velocity and its acceleration "
+                "must have the same size (" +
+                std::to_string(Q.size()) + ", " + std::to_string(V.size()) +
+                ", " + std::to_string(A.size()) + ")");
+  VectorX<HyperDual> X(Q.size());
+  for (Eigen::Index I = 0; I < Q.size(); ++I) {
+    // q + e1 v + e2 (v + e1 a): the e1 e2 part of F is F' a + F'' v v.
+    Eigen::Matrix<Inner, 1, 1> Outer;
+    Outer(0) = Inner(V[I], D1(A[I]));
+    X[I] = HyperDual(Inner(Q[I], D1(V[I])), Outer);
+  }
+  VectorX<HyperDual> R =
+      detail::asVector<HyperDual>(Function(std::as_const(X)));
+  Value.resize(R.size());
+  First.resize(R.size());
+  Second.resize(R.size());
+  for (Eigen::Index I = 0; I < R.size(); ++I) {
+    Value[I] = R[I].value().value();
+    First[I] = R[I].value().derivatives()[0];
+    Second[I] = R[I].derivatives()[0].derivatives()[0];
   }
 }
 

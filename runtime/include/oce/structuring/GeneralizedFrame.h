@@ -41,7 +41,6 @@
 #include "oce/structuring/Frame.h"
 
 #include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
 
 #include <functional>
 #include <memory>
@@ -50,46 +49,6 @@
 #include <utility>
 
 namespace oce {
-
-/// A hyper-dual number: value, two first-order parts and their product's
-/// part, as a dual number whose parts are dual numbers.
-using HyperDual = Eigen::AutoDiffScalar<
-    Eigen::Matrix<Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>, 1, 1>>;
-
-/// F's value and its first two derivatives along the curve
-/// q(s) = Q + s V + s^2 / 2 A at s = 0: Value = F(Q), First = J V and
-/// Second = J A + V^T (d^2F/dq^2) V, exactly (one evaluation of F on
-/// hyper-dual numbers). F is written for any scalar type.
-template <typename F>
-void curveDerivatives(const F &Function, const Eigen::VectorXd &Q,
-                      const Eigen::VectorXd &V, const Eigen::VectorXd &A,
-                      Eigen::VectorXd &Value, Eigen::VectorXd &First,
-                      Eigen::VectorXd &Second) {
-  using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
-  using D1 = Eigen::Matrix<double, 1, 1>;
-  if (V.size() != Q.size() || A.size() != Q.size())
-    throw Error("oce::curveDerivatives: q, its velocity and its acceleration "
-                "must have the same size (" +
-                std::to_string(Q.size()) + ", " + std::to_string(V.size()) +
-                ", " + std::to_string(A.size()) + ")");
-  VectorX<HyperDual> X(Q.size());
-  for (Eigen::Index I = 0; I < Q.size(); ++I) {
-    // q + e1 v + e2 (v + e1 a): the e1 e2 part of F is F' a + F'' v v.
-    Eigen::Matrix<Inner, 1, 1> Outer;
-    Outer(0) = Inner(V[I], D1(A[I]));
-    X[I] = HyperDual(Inner(Q[I], D1(V[I])), Outer);
-  }
-  VectorX<HyperDual> R =
-      detail::asVector<HyperDual>(Function(std::as_const(X)));
-  Value.resize(R.size());
-  First.resize(R.size());
-  Second.resize(R.size());
-  for (Eigen::Index I = 0; I < R.size(); ++I) {
-    Value[I] = R[I].value().value();
-    First[I] = R[I].value().derivatives()[0];
-    Second[I] = R[I].derivatives()[0].derivatives()[0];
-  }
-}
 
 /// Positions of the points and their derivatives, three numbers per point
 /// (x, y, z of point 0, then point 1, ...), in the parent frame's axes.
