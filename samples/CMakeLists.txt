@@ -1,6 +1,7 @@
 # The thesis's examples as real programs, each built through ocepp with
 # oce_add_executable and run as a test that checks its numbers.
 add_subdirectory(ball_off_table)
+add_subdirectory(three_inclines)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.
