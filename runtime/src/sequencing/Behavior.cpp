@@ -21,6 +21,12 @@ OdeBehavior::OdeBehavior(std::string Name, OdeModel M)
   if (Model.Size <= 0 || !Model.Get || !Model.Set || !Model.F)
     throw EventError("ODE behavior '" + name() +
                      "': needs a size and Get, Set and F functions");
+  if (Model.AbsoluteTolerances.size() != 0 &&
+      (Model.AbsoluteTolerances.size() != Model.Size ||
+       !(Model.AbsoluteTolerances.array() > 0).all()))
+    throw EventError("ODE behavior '" + name() +
+                     "': " + std::to_string(Model.Size) +
+                     " positive absolute tolerances, or none");
 }
 
 void OdeBehavior::enter(double T) {
@@ -30,6 +36,8 @@ void OdeBehavior::enter(double T) {
   if (!Ode) {
     Ode = std::make_unique<GenericOde>(Model.Method, Model.Size, 0.0, Model.F,
                                        Model.Tolerance);
+    if (Model.AbsoluteTolerances.size() != 0)
+      Ode->setTolerances(Model.Tolerance, Model.AbsoluteTolerances);
     Ode->restart(0.0, Y);
   } else {
     Ode->restart(0.0, Y);

@@ -440,4 +440,52 @@ TEST(EventGraph, ANaNConditionIsAnErrorNamingIt) {
   }
 }
 
+/// y' = -y from 1 over 20 time constants, as one ODE behavior.
+oce::OdeModel decay(double &Y) {
+  oce::OdeModel M;
+  M.Size = 1;
+  M.Get = [&Y](Eigen::VectorXd &S) { S << Y; };
+  M.Set = [&Y](const Eigen::VectorXd &S) { Y = S[0]; };
+  M.F = [](double, const Eigen::VectorXd &S, Eigen::VectorXd &D) {
+    D << -S[0];
+  };
+  M.Tolerance = 1e-8;
+  return M;
+}
+
+long behaviorSteps(const oce::OdeModel &M) {
+  EventGraph G("decay");
+  auto B = std::make_unique<oce::OdeBehavior>("decay", M);
+  oce::OdeBehavior *Raw = B.get();
+  G.start(G.addUnit(std::move(B)));
+  G.simulate(0.0, 20.0, 1.0);
+  return Raw->statistics().Steps;
+}
+
+TEST(EventGraph, OdeBehaviorsTakePerComponentAbsoluteTolerances) {
+  double Y = 1.0;
+  long Scalar = behaviorSteps(decay(Y));
+  // An absolute tolerance of 1e-3 on y: far fewer steps once y is small,
+  // exactly the steps GenericOde takes with the same tolerances.
+  Y = 1.0;
+  oce::OdeModel Loose = decay(Y);
+  Loose.AbsoluteTolerances = Eigen::VectorXd::Constant(1, 1e-3);
+  long Vector = behaviorSteps(Loose);
+  EXPECT_LT(Vector, Scalar);
+  Y = 1.0;
+  oce::GenericOde Direct(oce::OdeMethod::Adams, 1, 0.0, Loose.F, 1e-8);
+  Direct.setTolerances(1e-8, Loose.AbsoluteTolerances);
+  Eigen::VectorXd S(1);
+  S << 1.0;
+  while (Direct.x() < 20.0)
+    Direct.step(20.0, S);
+  EXPECT_EQ(Vector, Direct.statistics().Steps);
+  // One tolerance per component, each positive.
+  oce::OdeModel Wrong = decay(Y);
+  Wrong.AbsoluteTolerances = Eigen::VectorXd::Constant(2, 1e-3);
+  EXPECT_THROW(oce::OdeBehavior("decay", Wrong), oce::EventError);
+  Wrong.AbsoluteTolerances = Eigen::VectorXd::Constant(1, 0.0);
+  EXPECT_THROW(oce::OdeBehavior("decay", Wrong), oce::EventError);
+}
+
 } // namespace

@@ -95,7 +95,11 @@ struct OdeModel {
   /// y' = f(local t, y).
   std::function<void(double T, const Eigen::VectorXd &Y, Eigen::VectorXd &DyDt)>
       F;
+  /// The relative tolerance, and the absolute one of every component...
   double Tolerance = 1e-10;
+  /// ...unless these are given: one absolute tolerance per component (as
+  /// CVODE's vector tolerances; empty: Tolerance for all).
+  Eigen::VectorXd AbsoluteTolerances;
   OdeMethod Method = OdeMethod::Adams;
 };
 
