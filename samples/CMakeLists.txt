@@ -2,6 +2,7 @@
 # oce_add_executable and run as a test that checks its numbers.
 add_subdirectory(ball_off_table)
 add_subdirectory(three_inclines)
+add_subdirectory(robot_workcell)
 add_subdirectory(rocket)
 
 # The flagship sample, for the README's first command: build and run it,
