@@ -3,6 +3,7 @@
 add_subdirectory(ball_off_table)
 add_subdirectory(three_inclines)
 add_subdirectory(robot_workcell)
+add_subdirectory(rube_goldberg)
 add_subdirectory(rocket)
 
 # The flagship sample, for the README's first command: build and run it,
