@@ -267,11 +267,14 @@ struct EventGraph::Engine {
   std::vector<std::vector<double>> History;
   std::vector<double> First; ///< the first event out of each unit
   std::vector<std::vector<std::string>> Trail;
+  /// The system went through another unit that takes time since the last
+  /// event out of this one: its next event starts a new series.
+  std::vector<bool> LeftCycle;
 
   explicit Engine(EventGraph &G)
       : G(G), History(G.Nodes.size()),
         First(G.Nodes.size(), std::numeric_limits<double>::quiet_NaN()),
-        Trail(G.Nodes.size()) {}
+        Trail(G.Nodes.size()), LeftCycle(G.Nodes.size(), false) {}
 
   std::size_t index(const Node *N) const {
     return static_cast<std::size_t>(N - G.Nodes.data());
@@ -338,6 +341,10 @@ struct EventGraph::Engine {
         if (Tr.size() < 16)
           Tr.push_back(N->Unit->name());
       Behavior &B = N->Unit->behavior();
+      if (!B.instant())
+        for (std::size_t J = 0; J < LeftCycle.size(); ++J)
+          if (J != index(N))
+            LeftCycle[J] = true;
       B.enter(T);
       const Edge *Taken = nullptr;
       if (B.instant() || B.completed()) {
@@ -576,6 +583,11 @@ struct EventGraph::Engine {
     std::size_t U = index(Cur);
     std::vector<double> &H = History[U];
     const EventOptions &O = G.Options;
+    if (LeftCycle[U]) {
+      H.clear();
+      First[U] = std::numeric_limits<double>::quiet_NaN();
+      LeftCycle[U] = false;
+    }
     if (std::isnan(First[U]))
       First[U] = P.Time;
     H.push_back(P.Time);

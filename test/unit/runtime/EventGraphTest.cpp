@@ -113,6 +113,34 @@ TEST(EventGraph, ZenoAccumulationMovesToTheDeclaredUnit) {
   EXPECT_EQ(S.B.Y, 0.0);
 }
 
+TEST(EventGraph, EachSeriesOfEventsIsJudgedOnItsOwn) {
+  // Six bounces, then the ball is carried up for 20 s and dropped again:
+  // never seven bounces in a row, so never an accumulation. The earlier
+  // series must not count towards the next one.
+  Bouncing S(0.5);
+  int Bounces = 0;
+  S.G.onEvent([&Bounces](const oce::EventRecord &R) {
+    if (R.To == "bounce")
+      ++Bounces;
+  });
+  EventUnit &Carry = S.G.addUnit(std::make_unique<oce::KinematicBehavior>(
+      "carry", [&S](const oce::Clock &) {
+        S.B.Y = 10.0;
+        S.B.V = 0;
+      }));
+  EventUnit &Drop = S.G.addUnit(std::make_unique<oce::InstantBehavior>(
+      "drop", [&Bounces](const oce::Clock &) { Bounces = 0; }));
+  S.G.transition(*S.Fall,
+                 Condition::discrete(
+                     [&Bounces](const oce::Clock &) { return Bounces >= 6; },
+                     "six bounces"),
+                 Carry);
+  S.G.transition(Carry, Condition::after(20.0), Drop);
+  S.G.transition(Drop, *S.Fall);
+  EXPECT_NO_THROW(S.G.simulate(0.0, 73.0, 0.5));
+  EXPECT_EQ(S.impacts().size(), 18u); // three series of six
+}
+
 TEST(EventGraph, ZenoWithNowhereToGoNamesTheCycleAndTime) {
   Bouncing S(0.5);
   try {
