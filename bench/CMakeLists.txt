@@ -80,5 +80,8 @@ if(benchmark_FOUND)
   target_link_libraries(oce_ode_bench PRIVATE OCE::runtime benchmark::benchmark)
   # Event graphs against a hand-written CVODE root-finding loop.
   add_executable(oce_events_bench sequencing/BouncingBench.cpp)
+  # Inverse dynamics: scene S1 (a chain of boxes).
+  add_executable(oce_chain_bench dynamics/ChainBench.cpp)
+  target_link_libraries(oce_chain_bench PRIVATE OCE::runtime)
   target_link_libraries(oce_events_bench PRIVATE OCE::runtime benchmark::benchmark)
 endif()

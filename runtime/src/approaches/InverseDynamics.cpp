@@ -285,9 +285,8 @@ void InverseDynamics::simulate(double T0, double T1, double Dt,
     if (T > Now)
       Ode->solveTo(T, S->State);
     Now = T;
-    // Leave the bodies (and their forces) in the state of this frame.
-    Eigen::VectorXd DY;
-    evaluate(T, S->State, DY);
+    // Leave the bodies in the state of this frame.
+    readState(S->State);
     S->Written.resize(S->State.size());
     for (std::size_t I = 0; I < Bodies.size(); ++I)
       Bodies[I]->writeState(S->Written.data() + Offsets[I]);
