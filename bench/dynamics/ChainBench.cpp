@@ -6,7 +6,7 @@
 // every 1 ms for 10 s, one thread. Reported: 1 ms steps per second of wall
 // time and the largest joint separation seen at any frame.
 //
-// Run: oce_chain_bench [--tol=1e-6] [N ...] (default 50 100 200).
+// Run: oce_chain_bench [--tol=1e-6] [--rk5] [N ...] (default 50 100 200).
 //
 //===----------------------------------------------------------------------===//
 
@@ -27,14 +27,14 @@ struct Result {
   long Evaluations, Steps;
 };
 
-Result run(int N, double Seconds, double Tolerance) {
+Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method) {
   const double L = 0.5;
   oce::Field_Force Gravity(oce::Vector3(0, 0, -9.81));
   std::vector<std::unique_ptr<oce::ID_Box>> Boxes;
   std::vector<std::unique_ptr<oce::ID_Point>> Points;
   oce::ID_Nail Nail(oce::Vector3(0, 0, 0));
   oce::InverseDynamics System;
-  System.setIntegrator(oce::OdeMethod::Adams, Tolerance);
+  System.setIntegrator(Method, Tolerance);
   for (int I = 0; I < N; ++I) {
     Boxes.push_back(std::make_unique<oce::ID_Box>(
         1.0, oce::Vector3(L, 0.05, 0.05), oce::Vector3((I + 0.5) * L, 0, 0)));
@@ -74,9 +74,12 @@ Result run(int N, double Seconds, double Tolerance) {
 int main(int Argc, char **Argv) {
   std::vector<int> Sizes;
   double Tolerance = 1e-6;
+  oce::OdeMethod Method = oce::OdeMethod::Adams;
   for (int I = 1; I < Argc; ++I)
     if (std::string(Argv[I]).rfind("--tol=", 0) == 0)
       Tolerance = std::atof(Argv[I] + 6);
+    else if (std::string(Argv[I]) == "--rk5")
+      Method = oce::OdeMethod::RungeKutta5;
     else
       Sizes.push_back(std::atoi(Argv[I]));
   if (Sizes.empty())
@@ -84,7 +87,7 @@ int main(int Argc, char **Argv) {
   std::printf("%6s %14s %16s %12s %12s\n", "N", "steps/s", "max separation",
               "evaluations", "ODE steps");
   for (int N : Sizes) {
-    Result R = run(N, 10.0, Tolerance);
+    Result R = run(N, 10.0, Tolerance, Method);
     std::printf("%6d %14.0f %16.3e %12ld %12ld\n", N, R.StepsPerSecond,
                 R.MaxSeparation, R.Evaluations, R.Steps);
   }

@@ -29,6 +29,14 @@ struct InverseDynamics::Solver {
   /// For each body, the (constraint, point slot) pairs on it.
   std::vector<std::vector<std::pair<int, int>>> Touching;
   std::vector<Eigen::Triplet<double>> Triplets;
+  /// A block J_c1,p1 K J_c2,p2^T of A and where its entries live in A.
+  struct Block {
+    int Body, C1, P1, C2, P2;
+    std::vector<double *> Slots; ///< row by row
+  };
+  std::vector<Block> Blocks;
+  Eigen::MatrixXd JK, Blk; ///< scratch, reused
+  Eigen::VectorXd Ja;      ///< scratch, reused
   Eigen::SparseMatrix<double> A;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> LDLT;
   bool Analyzed = false;
@@ -173,33 +181,49 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
       throw Error("constraint '" + Con.name() +
                   "': its deviation terms have the wrong sizes");
     double Tau = Con.tau() > 0 ? Con.tau() : DefaultTau;
+    Sv.Ja.noalias() = Tm.J * Sv.Acc[C];
     Sv.B.segment(Sv.RowOf[C], Con.rows()) =
-        -(Tm.J * Sv.Acc[C] + Tm.Curvature + (2.0 / Tau) * Tm.DDot +
-          Tm.D / (Tau * Tau));
+        -(Sv.Ja + Tm.Curvature + (2.0 / Tau) * Tm.DDot + Tm.D / (Tau * Tau));
   }
   if (Sv.Rows > 0) {
-    // A = sum over bodies of J K J^T for point pairs on the same body.
-    Sv.Triplets.clear();
-    for (std::size_t Bi = 0; Bi < Bodies.size(); ++Bi) {
-      const auto &On = Sv.Touching[Bi];
-      for (auto [C1, P1] : On)
-        for (auto [C2, P2] : On) {
-          const ID_Point &A1 = *Constraints[C1]->points()[P1];
-          const ID_Point &A2 = *Constraints[C2]->points()[P2];
-          Eigen::Matrix3d K = Bodies[Bi]->mobility(A1, A2);
-          Eigen::MatrixXd Blk =
-              Sv.Terms[C1].J.middleCols<3>(3 * P1) * K *
-              Sv.Terms[C2].J.middleCols<3>(3 * P2).transpose();
-          for (Eigen::Index R = 0; R < Blk.rows(); ++R)
-            for (Eigen::Index Q = 0; Q < Blk.cols(); ++Q)
-              Sv.Triplets.emplace_back(Sv.RowOf[C1] + R, Sv.RowOf[C2] + Q,
-                                       Blk(R, Q));
-        }
-    }
-    Sv.A.setFromTriplets(Sv.Triplets.begin(), Sv.Triplets.end());
+    // A = sum over bodies of J K J^T for point pairs on the same body. The
+    // pattern never changes: it is built once, and each evaluation adds the
+    // blocks straight into the matrix's values.
     if (!Sv.Analyzed) {
+      for (std::size_t Bi = 0; Bi < Bodies.size(); ++Bi)
+        for (auto [C1, P1] : Sv.Touching[Bi])
+          for (auto [C2, P2] : Sv.Touching[Bi]) {
+            Solver::Block Bk{static_cast<int>(Bi), C1, P1, C2, P2, {}};
+            for (int R = 0; R < Constraints[C1]->rows(); ++R)
+              for (int Q = 0; Q < Constraints[C2]->rows(); ++Q)
+                Sv.Triplets.emplace_back(Sv.RowOf[C1] + R, Sv.RowOf[C2] + Q,
+                                         1.0);
+            Sv.Blocks.push_back(Bk);
+          }
+      Sv.A.setFromTriplets(Sv.Triplets.begin(), Sv.Triplets.end());
+      Sv.A.makeCompressed();
+      for (Solver::Block &Bk : Sv.Blocks)
+        for (int R = 0; R < Constraints[Bk.C1]->rows(); ++R)
+          for (int Q = 0; Q < Constraints[Bk.C2]->rows(); ++Q)
+            Bk.Slots.push_back(
+                &Sv.A.coeffRef(Sv.RowOf[Bk.C1] + R, Sv.RowOf[Bk.C2] + Q));
       Sv.LDLT.analyzePattern(Sv.A);
       Sv.Analyzed = true;
+    }
+    std::fill(Sv.A.valuePtr(), Sv.A.valuePtr() + Sv.A.nonZeros(), 0.0);
+    for (const Solver::Block &Bk : Sv.Blocks) {
+      const ID_Point &A1 = *Constraints[Bk.C1]->points()[Bk.P1];
+      const ID_Point &A2 = *Constraints[Bk.C2]->points()[Bk.P2];
+      Eigen::Matrix3d K = Bodies[Bk.Body]->mobility(A1, A2);
+      Sv.JK.noalias() = Sv.Terms[Bk.C1].J.middleCols<3>(3 * Bk.P1) * K;
+      Sv.Blk.noalias() =
+          Sv.JK * Sv.Terms[Bk.C2].J.middleCols<3>(3 * Bk.P2).transpose();
+      const double *V = Sv.Blk.data();
+      const Eigen::Index Rows = Sv.Blk.rows(), Cols = Sv.Blk.cols();
+      std::size_t K2 = 0;
+      for (Eigen::Index R = 0; R < Rows; ++R)
+        for (Eigen::Index Q = 0; Q < Cols; ++Q)
+          *Bk.Slots[K2++] += V[R + Q * Rows];
     }
     Sv.LDLT.factorize(Sv.A);
     bool Full = Sv.LDLT.info() == Eigen::Success;
