@@ -25,6 +25,22 @@ public:
   using Error::Error;
 };
 
+/// A linear system (or an inverse) that has no answer in double precision:
+/// singular, or so ill-conditioned that the answer would be noise. Thrown
+/// by layer 4's solve_linear_system and by layer 5's inverses, so it lives
+/// below both.
+class SingularSystemError : public Error {
+public:
+  SingularSystemError(const std::string &What, double Condition)
+      : Error(What), Condition(Condition) {}
+  /// An estimate of the 1-norm condition number (infinite if exactly
+  /// singular, NaN where the method gives none).
+  double conditionEstimate() const { return Condition; }
+
+private:
+  double Condition;
+};
+
 } // namespace oce
 
 #endif // OCE_CORE_ERROR_H

@@ -54,17 +54,8 @@ struct LinearSolveReport {
   bool LeastSquares = false; ///< x minimises |A x - b| (A x = b need not hold)
 };
 
-/// A system the method cannot solve: singular, or so ill-conditioned that
-/// the answer would be noise.
-class SingularSystemError : public Error {
-public:
-  SingularSystemError(const std::string &What, double Condition)
-      : Error(What), Condition(Condition) {}
-  double conditionEstimate() const { return Condition; }
-
-private:
-  double Condition;
-};
+// A system the method cannot solve (singular, or so ill-conditioned that the
+// answer would be noise) is an oce::SingularSystemError (core/Error.h).
 
 LinearSolveReport
 solve_linear_system(const Eigen::MatrixXd &A, Eigen::VectorXd &x,
