@@ -9,11 +9,17 @@ add_library(oce_runtime
   src/core/StateArchive.cpp
   src/generic/LinearSystem.cpp
   src/generic/Ode.cpp
+  src/numerical/Lapack.cpp
   src/numerical/Libraries.cpp
+  src/structuring/BandMatrix.cpp
   src/structuring/Frame.cpp
+  src/structuring/Matrix.cpp
   src/structuring/Path.cpp
   src/structuring/Rotation.cpp
+  src/structuring/SparseMatrix.cpp
   src/structuring/SvgPath.cpp
+  src/structuring/TriangularMatrix.cpp
+  src/structuring/Vector.cpp
 )
 add_library(OCE::runtime ALIAS oce_runtime)
 set_target_properties(oce_runtime PROPERTIES EXPORT_NAME runtime

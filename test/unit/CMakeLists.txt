@@ -2,8 +2,10 @@
 add_executable(oce_runtime_tests
   runtime/ObjectTest.cpp
   runtime/StateArchiveTest.cpp
+  runtime/LapackTest.cpp
   runtime/LibrariesTest.cpp
   runtime/LinearSystemTest.cpp
+  runtime/MatrixTest.cpp
   runtime/RotationTest.cpp
   runtime/OdeTest.cpp
   runtime/FrameTest.cpp

@@ -14,11 +14,18 @@
 #include "oce/core/StateArchive.h"
 #include "oce/generic/LinearSystem.h"
 #include "oce/generic/Ode.h"
+#include "oce/numerical/Lapack.h"
 #include "oce/numerical/Libraries.h"
+#include "oce/structuring/BandMatrix.h"
 #include "oce/structuring/Frame.h"
+#include "oce/structuring/GenericMatrix.h"
+#include "oce/structuring/Matrix.h"
 #include "oce/structuring/Path.h"
 #include "oce/structuring/Rotation.h"
+#include "oce/structuring/SparseMatrix.h"
 #include "oce/structuring/SvgPath.h"
+#include "oce/structuring/TriangularMatrix.h"
+#include "oce/structuring/Vector.h"
 #include "oce/structuring/Vector3.h"
 
 #endif // OCE_OCE_H

@@ -5,15 +5,24 @@
 // operators: + and -, multiplication and division by a scalar, dot
 // product, '^' for the cross product, magnitude and unit vector. The
 // stdlib's dimensioned vectors (Force3, Velocity3, ...) derive from it, and
-// ocepp checks their dimensions through these operators. The rest of the
-// matrix family comes with the numerics issue.
+// ocepp checks their dimensions through these operators. Vector3 is the
+// thesis's special case of Vector (Vector.h) "for efficiency": fixed size,
+// no heap; a Vector converts to and from it (a size other than 3 is an
+// oce::Error), and Vector.h adds dual_matrix() and the outer product '|'.
+// The rest of the family (Matrix, SparseMatrix, BandMatrix,
+// TriangularMatrix) is in Matrix.h and the headers next to it.
 //
 //===----------------------------------------------------------------------===//
 #ifndef OCE_STRUCTURING_VECTOR3_H
 #define OCE_STRUCTURING_VECTOR3_H
 
+#include "oce/core/Error.h"
+#include "oce/structuring/ExpressionCheck.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include <string>
 
 namespace oce {
 
@@ -22,8 +31,10 @@ public:
   Vector3() : V(Eigen::Vector3d::Zero()) {}
   Vector3(double X, double Y, double Z) : V(X, Y, Z) {}
   /// From any Eigen expression of three doubles (no copy of a temporary).
+  /// An expression of run-time size (a Vector, a column of a Matrix) must
+  /// hold three; anything else is an oce::Error.
   template <typename Derived>
-  Vector3(const Eigen::MatrixBase<Derived> &E) : V(E) {}
+  Vector3(const Eigen::MatrixBase<Derived> &E) : V(checked(E)) {}
 
   double x() const { return V.x(); }
   double y() const { return V.y(); }
@@ -80,6 +91,17 @@ public:
   }
 
 private:
+  template <typename Derived>
+  static const Derived &checked(const Eigen::MatrixBase<Derived> &E) {
+    if constexpr (Derived::SizeAtCompileTime == Eigen::Dynamic) {
+      detail::checkExpression(E, "oce::Vector3");
+      if (E.size() != 3 || (E.rows() != 1 && E.cols() != 1))
+        throw Error("oce::Vector3: needs a vector of 3 components, not " +
+                    std::to_string(E.rows()) + "x" + std::to_string(E.cols()));
+    }
+    return E.derived();
+  }
+
   Eigen::Vector3d V;
 };
 
