@@ -2,6 +2,12 @@
 
 #include "oce/generic/LinearSystem.h"
 
+#include "oce/numerical/Lapack.h"
+#include "oce/structuring/BandMatrix.h"
+#include "oce/structuring/Matrix.h"
+#include "oce/structuring/SparseMatrix.h"
+#include "oce/structuring/TriangularMatrix.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/OrderingMethods>
@@ -90,6 +96,98 @@ LinearSolveReport finish(LinearSolveReport R, const Eigen::MatrixXd &A,
   return R;
 }
 
+/// Substitution on the Upper or lower triangle of the square A, refused
+/// when dtrcon's reciprocal condition is below n eps (as for LU).
+LinearSolveReport solveTriangular(const Eigen::MatrixXd &A, bool Upper,
+                                  Eigen::VectorXd &x,
+                                  const Eigen::VectorXd &b) {
+  const Eigen::Index N = A.rows();
+  LinearSolveReport R;
+  R.Method = LinearMethod::Triangular;
+  R.Rank = N;
+  double RCond = triangularRcond(A, Upper);
+  R.ConditionEstimate =
+      RCond > 0 ? 1.0 / RCond : std::numeric_limits<double>::infinity();
+  if (!(RCond > static_cast<double>(N) * Eps))
+    singular(R.Method, R.ConditionEstimate,
+             (A.diagonal().array() == 0.0).any() ? "a zero on the diagonal"
+                                                 : "");
+  if (Upper)
+    x = A.triangularView<Eigen::Upper>().solve(b);
+  else
+    x = A.triangularView<Eigen::Lower>().solve(b);
+  return finish(R, A, x, b);
+}
+
+/// LAPACK's banded LU of a square band matrix.
+LinearSolveReport solveBand(const BandMatrix &A, Eigen::VectorXd &x,
+                            const Eigen::VectorXd &b) {
+  const LinearMethod M = LinearMethod::Banded;
+  checkSizes(A.rows(), A.cols(), b, M, true);
+  if (!A.band().allFinite() || !b.allFinite())
+    throw Error("solve_linear_system: A or b holds NaN or Inf");
+  const Eigen::Index N = A.rows();
+  BandLU F(A.band(), A.lowerBandwidth(), A.upperBandwidth());
+  LinearSolveReport R;
+  R.Method = M;
+  R.Rank = N;
+  if (F.exactlySingular())
+    singular(M, std::numeric_limits<double>::infinity(),
+             "U(" + std::to_string(F.zeroPivot()) + ", " +
+                 std::to_string(F.zeroPivot()) + ") = 0 in the band LU");
+  R.ConditionEstimate = 1.0 / F.rcond();
+  if (!(F.rcond() > static_cast<double>(N) * Eps))
+    singular(M, R.ConditionEstimate, "");
+  x = b;
+  F.solveInPlace(x);
+  if (!x.allFinite())
+    throw Error("solve_linear_system: Banded produced a non-finite solution");
+  Eigen::VectorXd Ax(N);
+  A.multiply(x, Ax);
+  R.ResidualNorm = (Ax - b).norm();
+  return R;
+}
+
+LinearSolveReport solveBandMatrix(const BandMatrix &A, Eigen::VectorXd &x,
+                                  const Eigen::VectorXd &b,
+                                  LinearMethod Method) {
+  if (Method == LinearMethod::Automatic)
+    Method =
+        A.rows() == A.cols() ? LinearMethod::Banded : LinearMethod::SparseQR;
+  switch (Method) {
+  case LinearMethod::Banded:
+    return solveBand(A, x, b);
+  case LinearMethod::SparseLU:
+  case LinearMethod::SparseQR:
+    return solve_linear_system(A.toSparse(), x, b, Method);
+  default:
+    return solve_linear_system(A.toDense(), x, b, Method);
+  }
+}
+
+LinearSolveReport solveTriangularMatrix(const TriangularMatrix &A,
+                                        Eigen::VectorXd &x,
+                                        const Eigen::VectorXd &b,
+                                        LinearMethod Method) {
+  if (Method == LinearMethod::Automatic)
+    Method = A.rows() == A.cols() ? LinearMethod::Triangular
+                                  : LinearMethod::LeastSquares;
+  switch (Method) {
+  case LinearMethod::Triangular:
+    checkSizes(A.rows(), A.cols(), b, Method, true);
+    if (!A.dense().allFinite() || !b.allFinite())
+      throw Error("solve_linear_system: A or b holds NaN or Inf");
+    return solveTriangular(A.dense(), A.isUpper(), x, b);
+  case LinearMethod::Banded:
+    return solveBand(BandMatrix::fromDense(A.dense()), x, b);
+  case LinearMethod::SparseLU:
+  case LinearMethod::SparseQR:
+    return solve_linear_system(A.toSparse(), x, b, Method);
+  default:
+    return solve_linear_system(A.dense(), x, b, Method);
+  }
+}
+
 } // namespace
 
 const char *methodName(LinearMethod M) {
@@ -112,6 +210,8 @@ const char *methodName(LinearMethod M) {
     return "SparseLU";
   case LinearMethod::SparseQR:
     return "SparseQR";
+  case LinearMethod::Banded:
+    return "Banded";
   }
   return "unknown";
 }
@@ -135,6 +235,8 @@ LinearSolveReport solve_linear_system(const Eigen::MatrixXd &A,
     Eigen::SparseMatrix<double> S = A.sparseView();
     return solve_linear_system(S, x, b, Method);
   }
+  if (Method == LinearMethod::Banded)
+    return solveBand(BandMatrix::fromDense(A), x, b);
   bool NeedsSquare =
       Method != LinearMethod::LeastSquares && Method != LinearMethod::QR;
   checkSizes(A.rows(), A.cols(), b, Method, NeedsSquare);
@@ -171,20 +273,12 @@ LinearSolveReport solve_linear_system(const Eigen::MatrixXd &A,
     break;
   }
   case LinearMethod::Triangular: {
-    isTriangular(A, Upper);
-    double MaxDiag = A.diagonal().cwiseAbs().maxCoeff();
-    double MinDiag = A.diagonal().cwiseAbs().minCoeff();
-    // For a triangular matrix, max|d| / min|d| bounds the condition from
-    // below: a cheap estimate, and zero on the diagonal is singular.
-    R.ConditionEstimate = MinDiag > 0 ? MaxDiag / MinDiag
-                                      : std::numeric_limits<double>::infinity();
-    if (!(MinDiag > static_cast<double>(N) * Eps * MaxDiag))
-      singular(Method, R.ConditionEstimate, "a zero on the diagonal");
-    if (Upper)
-      x = A.triangularView<Eigen::Upper>().solve(b);
-    else
-      x = A.triangularView<Eigen::Lower>().solve(b);
-    break;
+    if (!isTriangular(A, Upper))
+      throw Error("solve_linear_system: Triangular needs a triangular "
+                  "matrix, and A has non-zeros on both sides of the "
+                  "diagonal; to use one triangle of it, build an "
+                  "oce::TriangularMatrix(A, oce::UPPER or oce::LOWER)");
+    return solveTriangular(A, Upper, x, b);
   }
   case LinearMethod::QR: {
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> F(A);
@@ -220,6 +314,8 @@ LinearSolveReport solve_linear_system(const Eigen::SparseMatrix<double> &A,
   if (Method == LinearMethod::Automatic)
     Method =
         A.rows() == A.cols() ? LinearMethod::SparseLU : LinearMethod::SparseQR;
+  if (Method == LinearMethod::Banded)
+    return solveBand(BandMatrix::fromSparse(A), x, b);
   if (Method != LinearMethod::SparseLU && Method != LinearMethod::SparseQR)
     return solve_linear_system(Eigen::MatrixXd(A), x, b, Method);
   checkSizes(A.rows(), A.cols(), b, Method, Method == LinearMethod::SparseLU);
@@ -266,6 +362,33 @@ LinearSolveReport solve_linear_system(const Eigen::SparseMatrix<double> &A,
     singular(Method, NaN,
              "the residual |Ax - b| is " + std::to_string(R.ResidualNorm));
   return R;
+}
+
+LinearSolveReport solve_linear_system(const GenericMatrix &A,
+                                      Eigen::VectorXd &x,
+                                      const Eigen::VectorXd &b,
+                                      LinearMethod Method) {
+  // The storage as it is: no copy for a Matrix or a SparseMatrix (they are
+  // Eigen's), none for a band (LAPACK's storage).
+  if (const auto *D = dynamic_cast<const Matrix *>(&A))
+    return solve_linear_system(D->base(), x, b, Method);
+  if (const auto *S = dynamic_cast<const SparseMatrix *>(&A))
+    return solve_linear_system(S->base(), x, b, Method);
+  if (const auto *B = dynamic_cast<const BandMatrix *>(&A))
+    return solveBandMatrix(*B, x, b, Method);
+  if (const auto *T = dynamic_cast<const TriangularMatrix *>(&A))
+    return solveTriangularMatrix(*T, x, b, Method);
+  // A GenericMatrix of someone else's: converted by what it says it is.
+  switch (A.kind()) {
+  case MatrixKind::Sparse:
+    return solve_linear_system(A.toSparse(), x, b, Method);
+  case MatrixKind::Banded:
+    return solveBandMatrix(BandMatrix::fromGeneric(A), x, b, Method);
+  case MatrixKind::Triangular:
+  case MatrixKind::Dense:
+    break;
+  }
+  return solve_linear_system(A.toDense(), x, b, Method);
 }
 
 } // namespace oce
