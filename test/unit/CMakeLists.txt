@@ -14,6 +14,13 @@ add_executable(oce_runtime_tests
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 
+# Expressions that must not allocate, counted by Eigen's EIGEN_RUNTIME_NO_MALLOC
+# instrument: a program of its own, so that no other translation unit brings
+# Eigen's unchecked inline allocator (see the file's header).
+add_executable(oce_nomalloc_tests runtime/MatrixNoMallocTest.cpp)
+target_link_libraries(oce_nomalloc_tests PRIVATE OCE::runtime GTest::gtest_main)
+gtest_discover_tests(oce_nomalloc_tests TEST_PREFIX "runtime.")
+
 # Unit tests of ocepp's stages: built with LLVM's flags, like ocepp.
 add_executable(ocepp_unit_tests
   ocepp/ScannerTest.cpp
