@@ -24,10 +24,8 @@ void dgbtrs_(const char *TRANS, const int *N, const int *KL, const int *KU,
              const int *NRHS, const double *AB, const int *LDAB,
              const int *IPIV, double *B, const int *LDB, int *INFO,
              std::size_t TransLen);
-void dgbcon_(const char *NORM, const int *N, const int *KL, const int *KU,
-             const double *AB, const int *LDAB, const int *IPIV,
-             const double *ANORM, double *RCOND, double *WORK, int *IWORK,
-             int *INFO, std::size_t NormLen);
+void dlacn2_(const int *N, double *V, double *X, int *ISGN, double *EST,
+             int *KASE, int *ISAVE);
 void dtrcon_(const char *NORM, const char *UPLO, const char *DIAG, const int *N,
              const double *A, const int *LDA, double *RCOND, double *WORK,
              int *IWORK, int *INFO, std::size_t NormLen, std::size_t UploLen,
@@ -93,12 +91,35 @@ BandLU::BandLU(const Eigen::Ref<const Eigen::MatrixXd> &Band,
     RCond = 0.0;
     return;
   }
-  std::vector<double> Work(3 * static_cast<std::size_t>(N));
-  std::vector<int> IWork(static_cast<std::size_t>(N));
-  dgbcon_("1", &IN, &KL, &KU, Factors.data(), &LDAB, Pivots.data(), &Norm1,
-          &RCond, Work.data(), IWork.data(), &Info, 1);
-  if (Info < 0)
-    lapackFailed("dgbcon", Info);
+  // |A^-1|_1 by Hager and Higham's estimator (dlacn2), the one dgbcon
+  // runs, driven here by dgbtrs solves: O(n (2 kl + ku)) each, at most five
+  // iterations of two. dgbcon does the same solves with the overflow-guarded
+  // dlatbs instead, and measured on this LAPACK it grows as n^2 even on a
+  // well-conditioned band (0.4 s at n = 16,384, against 0.9 ms for the
+  // factorization; docs/numerics.md): it would make the banded solve slower
+  // than a sparse one. Both give the same estimates. A solve that overflows
+  // means A is singular to working precision.
+  Eigen::VectorXd V(N), X(N);
+  std::vector<int> Signs(static_cast<std::size_t>(N));
+  int Kase = 0, Save[3] = {0, 0, 0};
+  double InverseNorm = 0.0;
+  for (;;) {
+    dlacn2_(&IN, V.data(), X.data(), Signs.data(), &InverseNorm, &Kase, Save);
+    if (Kase == 0)
+      break;
+    const int One = 1;
+    dgbtrs_(Kase == 1 ? "N" : "T", &IN, &KL, &KU, &One, Factors.data(), &LDAB,
+            Pivots.data(), X.data(), &IN, &Info, 1);
+    if (Info < 0)
+      lapackFailed("dgbtrs", Info);
+    if (!X.allFinite()) {
+      RCond = 0.0;
+      return;
+    }
+  }
+  RCond = InverseNorm > 0 && std::isfinite(InverseNorm) && Norm1 > 0
+              ? (1.0 / InverseNorm) / Norm1
+              : 0.0;
 }
 
 void BandLU::solveInPlace(Eigen::Ref<Eigen::MatrixXd> B) const {

@@ -6,6 +6,20 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <cstddef>
+#include <random>
+#include <vector>
+
+// LAPACK's own band condition estimator, to compare with BandLU's.
+extern "C" void dgbcon_(const char *NORM, const int *N, const int *KL,
+                        const int *KU, const double *AB, const int *LDAB,
+                        const int *IPIV, const double *ANORM, double *RCOND,
+                        double *WORK, int *IWORK, int *INFO,
+                        std::size_t NormLen);
+extern "C" void dgbtrf_(const int *M, const int *N, const int *KL,
+                        const int *KU, double *AB, const int *LDAB, int *IPIV,
+                        int *INFO);
+
 namespace {
 
 using Eigen::MatrixXd;
@@ -56,6 +70,40 @@ TEST(Lapack, BandLUReportsAZeroPivot) {
   EXPECT_THROW(F.solveInPlace(B), oce::Error);
   EXPECT_THROW(oce::BandLU(MatrixXd(2, 3), 1, 1), oce::Error); // 3 rows needed
   EXPECT_THROW(oce::BandLU(MatrixXd(1, 3), -1, 1), oce::Error);
+}
+
+TEST(Lapack, BandLUEstimatesAsDgbconDoes) {
+  // The same estimator on the same factors: the same numbers, for well and
+  // badly conditioned bands of several widths.
+  std::mt19937 Gen(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int N : {1, 7, 50, 300})
+    for (int Lower : {0, 1, 4})
+      for (int Upper : {0, 2, 5})
+        for (double Diagonal : {0.0, 10.0}) {
+          MatrixXd Band = MatrixXd::Zero(Lower + Upper + 1, N);
+          for (int J = 0; J < N; ++J)
+            for (int I = std::max(0, J - Upper);
+                 I <= std::min(N - 1, J + Lower); ++I)
+              Band(Upper + I - J, J) = U(Gen) + (I == J ? Diagonal : 0.0);
+          oce::BandLU F(Band, Lower, Upper);
+          if (F.exactlySingular())
+            continue;
+          int LDAB = 2 * Lower + Upper + 1, Info = 0;
+          MatrixXd Factors = MatrixXd::Zero(LDAB, N);
+          Factors.bottomRows(Lower + Upper + 1) = Band;
+          std::vector<int> Pivots(N), IWork(N);
+          std::vector<double> Work(3 * N);
+          dgbtrf_(&N, &N, &Lower, &Upper, Factors.data(), &LDAB, Pivots.data(),
+                  &Info);
+          ASSERT_EQ(Info, 0);
+          double Norm = F.norm1(), RCond = 0.0;
+          dgbcon_("1", &N, &Lower, &Upper, Factors.data(), &LDAB, Pivots.data(),
+                  &Norm, &RCond, Work.data(), IWork.data(), &Info, 1);
+          ASSERT_EQ(Info, 0);
+          EXPECT_NEAR(F.rcond(), RCond, 1e-8 * RCond)
+              << N << " " << Lower << " " << Upper << " " << Diagonal;
+        }
 }
 
 TEST(Lapack, TriangularRcondEstimatesTheCondition) {

@@ -260,7 +260,7 @@ TEST(LinearSystem, BandedAgreesWithDenseLU) {
           << C.N << " " << C.Lower << " " << C.Upper;
       EXPECT_LT(R.ResidualNorm, 1e-12 * B.norm());
       EXPECT_EQ(R.Rank, C.N);
-      // dgbcon estimates the 1-norm condition number from below, usually
+      // The estimate of the 1-norm condition number is from below, usually
       // within a small factor.
       double Exact = condition1(D);
       EXPECT_LE(R.ConditionEstimate, Exact * (1 + 1e-10));
@@ -305,7 +305,7 @@ TEST(LinearSystem, SingularBandedSystemsAreAClearError) {
     EXPECT_EQ(E.conditionEstimate(), std::numeric_limits<double>::infinity());
     EXPECT_NE(std::string(E.what()).find("infinite"), std::string::npos);
   }
-  // Nearly singular (a tiny pivot, not zero): dgbcon's estimate says so.
+  // Nearly singular (a tiny pivot, not zero): the estimate says so.
   oce::BandMatrix T(3, 3, 1);
   T.diagonal(0) << 1.0, 1e-18, 1.0;
   T.diagonal(1) << 0.5, 0.0;

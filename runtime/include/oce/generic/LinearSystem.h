@@ -10,7 +10,7 @@
 //                           decomposition), also for rank-deficient systems
 //   square sparse           sparse LU (COLAMD ordering)
 //   non-square sparse       sparse QR (least squares)
-//   square BandMatrix       banded LU (LAPACK dgbtrf/dgbtrs, dgbcon)
+//   square BandMatrix       banded LU (LAPACK dgbtrf/dgbtrs, dlacn2)
 //   non-square BandMatrix   sparse QR
 //   TriangularMatrix        substitution (dtrcon's estimate); least squares
 //                           if not square

@@ -2,7 +2,7 @@
 //
 // Layer 6 (thesis §4.1.6): Eigen has no banded LU and no condition
 // estimate for a triangular matrix; LAPACK has both. These wrappers call
-// the Fortran routines directly (dgbtrf, dgbtrs, dgbcon, dtrcon), check
+// the Fortran routines directly (dgbtrf, dgbtrs, dlacn2, dtrcon), check
 // sizes against LAPACK's 32-bit integers, and hide the Fortran calling
 // convention. Layer 5's BandMatrix stores its band the way LAPACK does, so
 // a factorization copies the band once (LAPACK factors in place and the
@@ -19,7 +19,9 @@
 namespace oce {
 
 /// The LU factorization with partial pivoting of a square band matrix
-/// (dgbtrf), with its reciprocal condition number in the 1-norm (dgbcon).
+/// (dgbtrf), with its reciprocal condition number in the 1-norm: dgbcon's
+/// estimator (Hager and Higham's, dlacn2) on dgbtrs solves, which keeps it
+/// O(n b) where dgbcon itself can cost O(n^2).
 class BandLU {
 public:
   /// Factors the n x n matrix with Lower sub- and Upper super-diagonals
@@ -35,7 +37,9 @@ public:
   bool exactlySingular() const { return ZeroPivot >= 0; }
   /// The first k with U(k, k) == 0 (0-based), or -1.
   Eigen::Index zeroPivot() const { return ZeroPivot; }
-  /// 1 / (|A|_1 |A^-1|_1) estimated by dgbcon; 0 when exactly singular.
+  /// 1 / (|A|_1 |A^-1|_1), |A^-1|_1 estimated (from below, so the
+  /// estimate errs towards well-conditioned, usually by less than a factor
+  /// of 3); 0 when exactly singular or when a solve overflows.
   double rcond() const { return RCond; }
   /// |A|_1, the largest column sum of magnitudes.
   double norm1() const { return Norm1; }

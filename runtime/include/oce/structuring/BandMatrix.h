@@ -10,8 +10,8 @@
 // BandMatrix use): a (lower + upper + 1) x cols Eigen matrix whose column j
 // holds column j of the band, A(i, j) at band()(upper + i - j, j). So
 // solve_linear_system hands it to LAPACK's banded LU (dgbtrf/dgbtrs, with
-// dgbcon's condition estimate) as it is, in O(n b^2) time and O(n b)
-// memory, where a dense LU is O(n^3).
+// a condition estimate, numerical/Lapack.h) as it is, in O(n b^2) time and
+// O(n b) memory, where a dense LU is O(n^3).
 //
 // Bandwidths larger than the matrix allows are clamped (b >= n is a full
 // band). Reading outside the band gives 0; writing there is an oce::Error,
