@@ -94,11 +94,12 @@ BandLU::BandLU(const Eigen::Ref<const Eigen::MatrixXd> &Band,
   // |A^-1|_1 by Hager and Higham's estimator (dlacn2), the one dgbcon
   // runs, driven here by dgbtrs solves: O(n (2 kl + ku)) each, at most five
   // iterations of two. dgbcon does the same solves with the overflow-guarded
-  // dlatbs instead, and measured on this LAPACK it grows as n^2 even on a
-  // well-conditioned band (0.4 s at n = 16,384, against 0.9 ms for the
-  // factorization; docs/numerics.md): it would make the banded solve slower
-  // than a sparse one. Both give the same estimates. A solve that overflows
-  // means A is singular to working precision.
+  // dlatbs instead, and measured on this LAPACK its time grows as n^2 from
+  // some n on, even for a well-conditioned band (262 ms at n = 16,384 with
+  // bandwidth 7, against 3.3 ms for dgbtrf and this estimate;
+  // docs/numerics.md): it would make the banded solve slower than a sparse
+  // one. Both give the same estimates. A solve that overflows means A is
+  // singular to working precision.
   Eigen::VectorXd V(N), X(N);
   std::vector<int> Signs(static_cast<std::size_t>(N));
   int Kase = 0, Save[3] = {0, 0, 0};
