@@ -17,15 +17,21 @@ add_library(oce_runtime
   src/mathspec/Constraint.cpp
   src/mathspec/FlexibleBody.cpp
   src/mathspec/RigidBody.cpp
+  src/numerical/Lapack.cpp
   src/numerical/Libraries.cpp
   src/sequencing/Behavior.cpp
   src/sequencing/EventGraph.cpp
   src/sequencing/Subsystems.cpp
+  src/structuring/BandMatrix.cpp
   src/structuring/Frame.cpp
   src/structuring/GeneralizedFrame.cpp
+  src/structuring/Matrix.cpp
   src/structuring/Path.cpp
   src/structuring/Rotation.cpp
+  src/structuring/SparseMatrix.cpp
   src/structuring/SvgPath.cpp
+  src/structuring/TriangularMatrix.cpp
+  src/structuring/Vector.cpp
 )
 add_library(OCE::runtime ALIAS oce_runtime)
 set_target_properties(oce_runtime PROPERTIES EXPORT_NAME runtime
