@@ -267,14 +267,14 @@ struct EventGraph::Engine {
   std::vector<std::vector<double>> History;
   std::vector<double> First; ///< the first event out of each unit
   std::vector<std::vector<std::string>> Trail;
-  /// The system went through another unit that takes time since the last
-  /// event out of this one: its next event starts a new series.
-  std::vector<bool> LeftCycle;
+  /// The units entered between the last two events out of each unit: when
+  /// the way round changes, a new series of events begins.
+  std::vector<std::vector<std::string>> LastTrail;
 
   explicit Engine(EventGraph &G)
       : G(G), History(G.Nodes.size()),
         First(G.Nodes.size(), std::numeric_limits<double>::quiet_NaN()),
-        Trail(G.Nodes.size()), LeftCycle(G.Nodes.size(), false) {}
+        Trail(G.Nodes.size()), LastTrail(G.Nodes.size()) {}
 
   std::size_t index(const Node *N) const {
     return static_cast<std::size_t>(N - G.Nodes.data());
@@ -341,10 +341,6 @@ struct EventGraph::Engine {
         if (Tr.size() < 16)
           Tr.push_back(N->Unit->name());
       Behavior &B = N->Unit->behavior();
-      if (!B.instant())
-        for (std::size_t J = 0; J < LeftCycle.size(); ++J)
-          if (J != index(N))
-            LeftCycle[J] = true;
       B.enter(T);
       const Edge *Taken = nullptr;
       if (B.instant() || B.completed()) {
@@ -583,10 +579,10 @@ struct EventGraph::Engine {
     std::size_t U = index(Cur);
     std::vector<double> &H = History[U];
     const EventOptions &O = G.Options;
-    if (LeftCycle[U]) {
+    if (Trail[U] != LastTrail[U]) {
       H.clear();
       First[U] = std::numeric_limits<double>::quiet_NaN();
-      LeftCycle[U] = false;
+      LastTrail[U] = Trail[U];
     }
     if (std::isnan(First[U]))
       First[U] = P.Time;
@@ -625,7 +621,13 @@ struct EventGraph::Engine {
     }
     if (std::isnan(Target))
       return;
-    if (!Cur->ZenoTo) {
+    // The target declared on this unit, or on another unit of the cycle.
+    EventUnit *To = Cur->ZenoTo;
+    for (const std::string &Name : Trail[U])
+      for (const Node &Other : G.Nodes)
+        if (!To && Other.ZenoTo && Other.Unit->name() == Name)
+          To = Other.ZenoTo;
+    if (!To) {
       std::string Cycle;
       for (const std::string &S : Trail[U])
         Cycle += " -> " + S;
@@ -637,7 +639,7 @@ struct EventGraph::Engine {
                        Cur->Unit->name() +
                        "'; declare where to go (onZeno / `when zeno ->`)");
     }
-    P.To = Cur->ZenoTo;
+    P.To = To;
     P.Time = Target;
     P.Condition = "zeno";
     P.Zeno = true;

@@ -154,6 +154,64 @@ TEST(EventGraph, ZenoWithNowhereToGoNamesTheCycleAndTime) {
   }
 }
 
+/// A relay with a hysteresis of 1e-11 around x = 0: once x reaches it, the
+/// two units switch every 2e-11 s (chattering).
+struct Relay {
+  double X = -1.0;
+  EventGraph G{"relay"};
+  EventUnit *Up, *Down;
+  static oce::OdeModel drive(double &X, double Speed) {
+    oce::OdeModel M;
+    M.Size = 1;
+    M.Get = [&X](Eigen::VectorXd &Y) { Y << X; };
+    M.Set = [&X](const Eigen::VectorXd &Y) { X = Y[0]; };
+    M.F = [Speed](double, const Eigen::VectorXd &, Eigen::VectorXd &D) {
+      D << Speed;
+    };
+    return M;
+  }
+  Relay() {
+    Up = &G.addUnit(std::make_unique<oce::OdeBehavior>("up", drive(X, 1.0)));
+    Down =
+        &G.addUnit(std::make_unique<oce::OdeBehavior>("down", drive(X, -1.0)));
+    G.start(*Up);
+    G.transition(
+        *Up,
+        Condition::rising([this](const oce::Clock &) { return X - 1e-11; },
+                          "x >= e"),
+        *Down);
+    G.transition(
+        *Down,
+        Condition::falling([this](const oce::Clock &) { return X + 1e-11; },
+                           "x <= -e"),
+        *Up);
+  }
+};
+
+TEST(EventGraph, ChatteringMovesToTheDeclaredUnit) {
+  Relay R;
+  EventUnit &Slide = R.G.addUnit(std::make_unique<oce::KinematicBehavior>(
+      "slide", [&R](const oce::Clock &) { R.X = 0; }));
+  R.G.onZeno(*R.Up, Slide);
+  R.G.simulate(0.0, 2.0, 0.1);
+  ASSERT_EQ(R.G.current()->name(), "slide");
+  const oce::EventRecord &Last = R.G.events().back();
+  EXPECT_TRUE(Last.Zeno);
+  EXPECT_NEAR(Last.Time, 1.0, 1e-8);
+  EXPECT_EQ(R.X, 0.0);
+}
+
+TEST(EventGraph, ChatteringWithNowhereToGoIsAnError) {
+  Relay R;
+  try {
+    R.G.simulate(0.0, 2.0, 0.1);
+    FAIL() << "no error";
+  } catch (const oce::EventError &E) {
+    EXPECT_NE(std::string(E.what()).find("chattering"), std::string::npos)
+        << E.what();
+  }
+}
+
 TEST(EventGraph, FramesDoNotChangeTheStates) {
   // The state at t = 0, 0.2, 0.4, ... is the same for every frame step.
   std::vector<std::vector<double>> Runs;

@@ -141,7 +141,8 @@ public:
   /// From a zero-time unit (or when a nested graph or a timed behavior
   /// completes): go to \p To unconditionally.
   void transition(EventUnit &From, EventUnit &To);
-  /// Where to go when events out of \p From accumulate (Zeno).
+  /// Where to go when events out of \p From, or out of any unit of a cycle
+  /// through it, accumulate (Zeno or chattering).
   void onZeno(EventUnit &From, EventUnit &To);
 
   /// The thesis's connect: the i-th event of \p From leads to the i-th of
