@@ -10,7 +10,8 @@ add_executable(oce_runtime_tests
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp
-  runtime/EventGraphTest.cpp)
+  runtime/EventGraphTest.cpp
+  runtime/ConditionTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 

@@ -5,8 +5,9 @@
 // signed function h whose zero crossing is the event:
 //
 //   Rising   h goes from < 0 to >= 0   (L "becomes true"; ocepp lowers
-//                                       `a <= b` to h = b - a, `a >= b` to
-//                                       h = a - b, && to min, || to max)
+//                                       `a <= b` to h = -(a - b), `a >= b`
+//                                       to h = a - b, && to min, || to max:
+//                                       the guard_* helpers below)
 //   Falling  h goes from > 0 to <= 0
 //   Either   h changes sign either way  (`a == b`)
 //
@@ -19,7 +20,10 @@
 #define OCE_SEQUENCING_CONDITION_H
 
 #include <functional>
+#include <limits>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace oce {
 
@@ -72,6 +76,36 @@ struct Condition {
 
   bool continuous() const { return Direction != Crossing::Discrete; }
 };
+
+// What ocepp's lowering of an `eventgraph` guard calls (docs/eventgraphs.md):
+// `a >= b` becomes h = guard_value((a) - (b)), so that ocepp's dimension
+// check sees the difference of the two sides, then the number is taken.
+
+/// A number as is.
+inline double guard_value(double X) { return X; }
+/// A quantity (a class with a `value` member, as the stdlib's): its value.
+template <typename Q, typename = decltype(static_cast<double>(
+                          std::declval<const Q &>().value))>
+double guard_value(const Q &X) {
+  return static_cast<double>(X.value);
+}
+
+/// The truth function of `L && R`: the smaller one (NaN if either is).
+inline double guard_and(double L, double R) {
+  if (L != L || R != R)
+    return std::numeric_limits<double>::quiet_NaN();
+  return L < R ? L : R;
+}
+/// The truth function of `L || R`: the larger one (NaN if either is).
+inline double guard_or(double L, double R) {
+  if (L != L || R != R)
+    return std::numeric_limits<double>::quiet_NaN();
+  return L < R ? R : L;
+}
+/// The truth function of a plain true/false test inside a guard that also
+/// compares values (`flag && y <= 0`): +1 or -1, so that it keeps the sign
+/// of the other side in min and max without moving its zero.
+inline double guard_flag(bool B) { return B ? 1.0 : -1.0; }
 
 } // namespace oce
 
