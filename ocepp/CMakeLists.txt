@@ -9,6 +9,8 @@ add_library(ocepp_lib STATIC
   lib/Basic/SourceFile.cpp
   lib/Dimension/Dimension.cpp
   lib/Prepass/DimensionLowering.cpp
+  lib/Prepass/EventGraphCheck.cpp
+  lib/Prepass/EventGraphLowering.cpp
   lib/Prepass/Prepass.cpp
   lib/Prepass/Scopes.cpp
   lib/Prepass/Rewriter.cpp

@@ -22,7 +22,8 @@ add_executable(ocepp_unit_tests
   ocepp/EmitterTest.cpp
   ocepp/OptionsTest.cpp
   ocepp/VerifierTest.cpp
-  ocepp/DimensionTest.cpp)
+  ocepp/DimensionTest.cpp
+  ocepp/EventGraphTest.cpp)
 target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
 gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
 

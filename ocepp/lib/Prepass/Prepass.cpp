@@ -4,6 +4,7 @@
 #include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Basic/SourceFile.h"
 #include "ocepp/Prepass/DimensionLowering.h"
+#include "ocepp/Prepass/EventGraphLowering.h"
 #include "ocepp/Prepass/Scanner.h"
 
 namespace ocepp {
@@ -20,6 +21,7 @@ std::vector<std::unique_ptr<Lowering>> createDefaultLowerings() {
   std::vector<std::unique_ptr<Lowering>> L;
   L.push_back(std::make_unique<ByteOrderMarkLowering>());
   L.push_back(std::make_unique<DimensionLowering>());
+  L.push_back(std::make_unique<EventGraphLowering>());
   return L;
 }
 
@@ -34,6 +36,8 @@ PrepassResult runPrepass(const SourceFile &File, DiagnosticSink &Diags,
   Rewriter Edits(File.text());
   for (const auto &L : Lowerings)
     L->lower(File, R.Tokens, Edits, Diags);
+  for (const auto &L : Lowerings)
+    L->finish(R);
   R.Lowered = Edits.apply();
   R.Success = Diags.errorCount() == ErrorsBefore;
   return R;

@@ -9,6 +9,7 @@
 #ifndef OCEPP_PREPASS_PREPASS_H
 #define OCEPP_PREPASS_PREPASS_H
 
+#include "ocepp/Prepass/EventGraph.h"
 #include "ocepp/Prepass/Rewriter.h"
 #include "ocepp/Prepass/Token.h"
 
@@ -22,6 +23,7 @@ namespace ocepp {
 
 class DiagnosticSink;
 class SourceFile;
+struct PrepassResult;
 
 /// One lowering of extension syntax to plain C++.
 class Lowering {
@@ -31,6 +33,8 @@ public:
   /// Records edits for the constructs it lowers; reports malformed ones.
   virtual void lower(const SourceFile &File, llvm::ArrayRef<Token> Tokens,
                      Rewriter &Edits, DiagnosticSink &Diags) = 0;
+  /// Hands what it found to the later stages (after every lowering ran).
+  virtual void finish(PrepassResult &Result) {}
 };
 
 /// Removes a UTF-8 byte order mark, so that the emitted file can start with
@@ -48,6 +52,9 @@ std::vector<std::unique_ptr<Lowering>> createDefaultLowerings();
 struct PrepassResult {
   std::vector<Token> Tokens;
   LoweredText Lowered;
+  /// The eventgraphs of the file, and the comparisons in their guards.
+  std::vector<EventGraphDecl> EventGraphs;
+  std::vector<GuardComparison> GuardComparisons;
   bool Success = false; ///< no error was reported by stage 1
 };
 
