@@ -20,6 +20,7 @@
 #include "ocepp/Analysis/DimensionCheck.h"
 #include "ocepp/Dimension/Dimension.h"
 #include "ocepp/Prepass/DimensionLowering.h"
+#include "ocepp/Prepass/Prepass.h"
 
 #include "clang/AST/ASTContext.h"
 #include "clang/AST/DeclCXX.h"
@@ -562,8 +563,13 @@ private:
                              ? "take the remainder of"
                              : "compare";
       if (A.isKnown() && B.isKnown() && A.D != B.D) {
-        report(Loc, DiagID::err_dim_mismatch,
-               {Verb, describe(A, L), describe(B, R)});
+        // An eventgraph's guard 'a <= b' was lowered to a - b: say so.
+        if (const GuardComparison *G = K == BO_Sub ? guardAt(Loc) : nullptr)
+          report(Loc, DiagID::err_dim_guard,
+                 {describe(A, L), describe(B, R), shortGuard(G->Guard)});
+        else
+          report(Loc, DiagID::err_dim_mismatch,
+                 {Verb, describe(A, L), describe(B, R)});
         noteDeclared(A);
         noteDeclared(B);
         return DimInfo::poisoned();
@@ -573,8 +579,12 @@ private:
         const Expr *Other = A.isKnown() ? R : L;
         // Zero is zero in every unit: 'l > 0' is dimensionally sound.
         if (!Dim.D.isDimensionless() && !isLiteralZero(Other)) {
+          // A guard's sides are in parentheses the pre-pass wrote.
+          std::vector<const Expr *> Wrappers;
+          const Expr *Shown =
+              K == BO_Sub && guardAt(Loc) ? peel(Other, Wrappers) : Other;
           report(Other->getExprLoc(), DiagID::err_dim_unknown_operand,
-                 {"'" + text(Other) + "'", describe(Dim, A.isKnown() ? L : R)});
+                 {"'" + text(Shown) + "'", describe(Dim, A.isKnown() ? L : R)});
           noteDeclared(Dim);
           return DimInfo::poisoned();
         }
@@ -1042,6 +1052,29 @@ private:
     T.Record = To.Record;
     T.Alias = To.Alias;
     reportConvert(Loc, From, E, T);
+  }
+
+  /// The comparison of an eventgraph guard that the pre-pass lowered to
+  /// the subtraction whose operator is at \p Loc, if it is one.
+  const GuardComparison *guardAt(SourceLocation Loc) const {
+    const PrepassResult &P = Ctx.prepass();
+    if (P.GuardComparisons.empty() || Loc.isInvalid())
+      return nullptr;
+    SourceLocation FileLoc = SM.getFileLoc(Loc);
+    if (SM.getFileID(FileLoc) != SM.getMainFileID())
+      return nullptr;
+    unsigned Out = SM.getFileOffset(FileLoc);
+    if (P.Lowered.Map.isVerbatim(Out))
+      return nullptr; // the user's own '-'
+    unsigned In = P.Lowered.Map.toOriginal(Out);
+    for (const GuardComparison &G : P.GuardComparisons)
+      if (G.Offset == In)
+        return &G;
+    return nullptr;
+  }
+
+  static std::string shortGuard(const std::string &G) {
+    return G.size() > 60 ? G.substr(0, 57) + "..." : G;
   }
 
   void report(SourceLocation Loc, DiagID ID, llvm::ArrayRef<std::string> Args) {
