@@ -21,6 +21,7 @@ add_library(ocepp_lib STATIC
   lib/Frontend/LocationMapper.cpp
   lib/Analysis/Analysis.cpp
   lib/Analysis/DimensionCheck.cpp
+  lib/Emit/DotEmitter.cpp
   lib/Emit/Emitter.cpp
   lib/Verify/Verifier.cpp
   lib/Driver/Driver.cpp

@@ -16,6 +16,8 @@ packages=(
   liblapack-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev util-linux clang-format
+  # Graphviz reads what ocepp --emit=dot writes (a lit test)
+  graphviz
 )
 
 missing=()

@@ -25,3 +25,10 @@ config.substitutions.append(("%oce_include", config.oce_include))
 config.substitutions.append(("%oce_build_include", config.oce_build_include))
 config.substitutions.append(("%eigen_include", config.eigen_include))
 config.substitutions.append(("%resource_dir", config.resource_dir))
+
+# Graphviz, when installed, checks that --emit=dot writes what it reads.
+import shutil
+_dot = shutil.which("dot")
+if _dot:
+    config.available_features.add("graphviz")
+    config.substitutions.append(("%dot", _dot))

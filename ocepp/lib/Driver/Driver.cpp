@@ -13,6 +13,7 @@
 #include "ocepp/Basic/SourceFile.h"
 #include "ocepp/Basic/Version.h"
 #include "ocepp/Driver/Options.h"
+#include "ocepp/Emit/DotEmitter.h"
 #include "ocepp/Emit/Emitter.h"
 #include "ocepp/Frontend/ClangParser.h"
 #include "ocepp/Prepass/Prepass.h"
@@ -52,9 +53,9 @@ std::optional<SourceFile> loadInput(const std::string &Path,
   return SourceFile(Path, (*Buffer)->getBuffer().str());
 }
 
-std::string defaultOutput(const std::string &Input) {
+std::string defaultOutput(const std::string &Input, llvm::StringRef Extension) {
   llvm::SmallString<256> Out(llvm::sys::path::filename(Input));
-  llvm::sys::path::replace_extension(Out, ".cpp");
+  llvm::sys::path::replace_extension(Out, Extension);
   return Out.str().str();
 }
 
@@ -128,7 +129,10 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
   Parse.Macros = Opts.Macros;
   Parse.ClangArgs = Opts.ClangArgs;
   Parse.ResourceDir = resourceDir(Opts);
-  if (!Opts.PrepassOnly &&
+  // The picture of the eventgraphs needs stage 1 only.
+  const bool Dot = Opts.Emit == Options::EmitKind::Dot;
+  const bool ClangRuns = !Opts.PrepassOnly && !Dot;
+  if (ClangRuns &&
       !llvm::sys::fs::exists(Parse.ResourceDir + "/include/stddef.h")) {
     Err << "ocepp: error: Clang's resource directory '" << Parse.ResourceDir
         << "' has no include/stddef.h; pass --resource-dir=<dir> or set "
@@ -140,7 +144,8 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
   if (!Input)
     return 1;
   std::string OutPath =
-      Opts.Output.empty() ? defaultOutput(Input->name()) : Opts.Output;
+      Opts.Output.empty() ? defaultOutput(Input->name(), Dot ? ".dot" : ".cpp")
+                          : Opts.Output;
   if (sameFile(OutPath, Input->name())) {
     Diags.report(DiagID::err_output_is_input, nullptr, 0, {OutPath});
     return 1;
@@ -155,13 +160,16 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
   Diags.setBuffering(Opts.Verify);
 
   PrepassResult Prepass = runPrepass(*Input, Diags, createDefaultLowerings());
-  if (Prepass.Success && !Opts.PrepassOnly) {
+  if (Prepass.Success && ClangRuns) {
     AnalysisOptions AOpts;
     AOpts.DimensionStrict = Opts.DimStrict;
     auto Analyses = createDefaultAnalyses(AOpts);
     if (!parseAndAnalyze(*Input, Prepass, Parse, Analyses, Diags))
       Err << "ocepp: error: Clang could not run on '" << Input->name() << "'\n";
   }
+
+  if (Dot && Prepass.Success && Prepass.EventGraphs.empty())
+    Diags.report(DiagID::warn_dot_no_graphs, nullptr, 0, {Input->name()});
 
   bool Ok = !Diags.hasErrors();
   if (Opts.Verify) {
@@ -172,9 +180,10 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
   }
 
   if (!Diags.hasErrors()) {
-    std::string Text = Opts.PrepassOnly ? Prepass.Lowered.Text
-                                        : emitCpp(*Input, Prepass.Lowered,
-                                                  {Opts.LineDirectives});
+    std::string Text = Dot                ? emitDot(*Input, Prepass.EventGraphs)
+                       : Opts.PrepassOnly ? Prepass.Lowered.Text
+                                          : emitCpp(*Input, Prepass.Lowered,
+                                                    {Opts.LineDirectives});
     if (!writeOutput(OutPath, Text, Opts.Verify ? Report : Diags))
       Ok = false;
   } else if (!Opts.DepFile.empty()) {

@@ -31,7 +31,9 @@ const OptInfo OptTable[] = {
 #include "ocepp/Driver/Options.def"
 };
 
-void apply(OptID ID, llvm::StringRef Value, Options &Opts) {
+/// Sets \p Opts from one option. For a value it does not take: what it
+/// takes ("cpp or dot"), else "".
+std::string apply(OptID ID, llvm::StringRef Value, Options &Opts) {
   switch (ID) {
   case OptID::Output:
     Opts.Output = Value.str();
@@ -60,6 +62,14 @@ void apply(OptID ID, llvm::StringRef Value, Options &Opts) {
   case OptID::ResourceDir:
     Opts.ResourceDir = Value.str();
     break;
+  case OptID::Emit:
+    if (Value == "cpp")
+      Opts.Emit = Options::EmitKind::Cpp;
+    else if (Value == "dot")
+      Opts.Emit = Options::EmitKind::Dot;
+    else
+      return "cpp or dot";
+    break;
   case OptID::PrepassOnly:
     Opts.PrepassOnly = true;
     break;
@@ -73,6 +83,7 @@ void apply(OptID ID, llvm::StringRef Value, Options &Opts) {
     Opts.Version = true;
     break;
   }
+  return "";
 }
 
 /// Matches \p Arg against \p O: how many of the following arguments the
@@ -146,7 +157,12 @@ bool parseOptions(llvm::ArrayRef<const char *> Args, Options &Opts,
         Ok = false;
         break;
       }
-      apply(O.ID, Value, Opts);
+      std::string Expected = apply(O.ID, Value, Opts);
+      if (!Expected.empty()) {
+        Diags.report(DiagID::err_bad_argument_value, nullptr, 0,
+                     {Value.str(), O.Spelling, Expected});
+        Ok = false;
+      }
       break;
     }
     if (!Matched) {

@@ -54,6 +54,20 @@ TEST(Options, OutputDashIsStdout) {
   EXPECT_EQ(P.Opts.Output, "-");
 }
 
+TEST(Options, EmitIsCppOrDot) {
+  EXPECT_EQ(parse({"in.oce"}).Opts.Emit, Options::EmitKind::Cpp);
+  EXPECT_EQ(parse({"in.oce", "--emit=dot"}).Opts.Emit, Options::EmitKind::Dot);
+  EXPECT_EQ(parse({"--emit=dot", "--emit=cpp"}).Opts.Emit,
+            Options::EmitKind::Cpp);
+  Parsed P = parse({"in.oce", "--emit=png", "--emit=svg"});
+  EXPECT_FALSE(P.Ok);
+  EXPECT_NE(P.Errors.find("invalid value 'png' for '--emit=': expected cpp "
+                          "or dot"),
+            std::string::npos)
+      << P.Errors;
+  EXPECT_NE(P.Errors.find("'svg'"), std::string::npos) << P.Errors;
+}
+
 TEST(Options, EveryBadArgumentIsReported) {
   Parsed P = parse({"-frobnicate", "in.oce", "--nope", "-o"});
   EXPECT_FALSE(P.Ok);

@@ -22,6 +22,8 @@ struct Options {
   bool DimStrict = false;
   std::string DepFile;
   std::string ResourceDir;
+  enum class EmitKind { Cpp, Dot };
+  EmitKind Emit = EmitKind::Cpp; ///< --emit=cpp|dot
   bool PrepassOnly = false;
   bool LineDirectives = true;
   bool Help = false;
