@@ -563,8 +563,11 @@ private:
                              ? "take the remainder of"
                              : "compare";
       if (A.isKnown() && B.isKnown() && A.D != B.D) {
-        // An eventgraph's guard 'a <= b' was lowered to a - b: say so.
-        if (const GuardComparison *G = K == BO_Sub ? guardAt(Loc) : nullptr)
+        // An eventgraph's guard 'a <= b', lowered to a - b or kept: say so.
+        if (const GuardComparison *G =
+                K == BO_Sub || BinaryOperator::isComparisonOp(K)
+                    ? guardAt(Loc, /*Lowered=*/K == BO_Sub)
+                    : nullptr)
           report(Loc, DiagID::err_dim_guard,
                  {describe(A, L), describe(B, R), shortGuard(G->Guard)});
         else
@@ -582,7 +585,7 @@ private:
           // A guard's sides are in parentheses the pre-pass wrote.
           std::vector<const Expr *> Wrappers;
           const Expr *Shown =
-              K == BO_Sub && guardAt(Loc) ? peel(Other, Wrappers) : Other;
+              K == BO_Sub && guardAt(Loc, true) ? peel(Other, Wrappers) : Other;
           report(Other->getExprLoc(), DiagID::err_dim_unknown_operand,
                  {"'" + text(Shown) + "'", describe(Dim, A.isKnown() ? L : R)});
           noteDeclared(Dim);
@@ -1054,9 +1057,10 @@ private:
     reportConvert(Loc, From, E, T);
   }
 
-  /// The comparison of an eventgraph guard that the pre-pass lowered to
-  /// the subtraction whose operator is at \p Loc, if it is one.
-  const GuardComparison *guardAt(SourceLocation Loc) const {
+  /// The comparison of an eventgraph guard whose operator is at \p Loc:
+  /// the subtraction the pre-pass wrote for it (\p Lowered), or the
+  /// comparison as written.
+  const GuardComparison *guardAt(SourceLocation Loc, bool Lowered) const {
     const PrepassResult &P = Ctx.prepass();
     if (P.GuardComparisons.empty() || Loc.isInvalid())
       return nullptr;
@@ -1064,8 +1068,8 @@ private:
     if (SM.getFileID(FileLoc) != SM.getMainFileID())
       return nullptr;
     unsigned Out = SM.getFileOffset(FileLoc);
-    if (P.Lowered.Map.isVerbatim(Out))
-      return nullptr; // the user's own '-'
+    if (P.Lowered.Map.isVerbatim(Out) == Lowered)
+      return nullptr; // the user's own '-', or a comparison ocepp wrote
     unsigned In = P.Lowered.Map.toOriginal(Out);
     for (const GuardComparison &G : P.GuardComparisons)
       if (G.Offset == In)

@@ -850,12 +850,19 @@ private:
 
     std::unique_ptr<GuardNode> Guard;
     if (P.T.K == EventGraphTransition::Guarded) {
+      // Out of an instant unit, no time passes: nothing crosses, and the
+      // guard is tested as written (strict '<', '==' and all).
+      bool FromInstant = false;
+      for (const EventGraphUnit &U : G.Units)
+        if (U.Name == P.FromName && U.Offset < P.FromOffset)
+          FromInstant = U.Kind == BehaviorKind::Instant;
       unsigned Errors = Diags.errorCount();
       Guard = parseGuard(GuardB, GuardE);
-      checkEquality(*Guard, /*Whole=*/true);
+      if (!FromInstant)
+        checkEquality(*Guard, /*Whole=*/true);
       if (Diags.errorCount() != Errors)
         return Semi + 1;
-      P.T.Discrete = !Guard->HasComparison;
+      P.T.Discrete = FromInstant || !Guard->HasComparison;
     }
 
     std::string FromUnit = "oce_unit_" + P.FromName;
@@ -896,7 +903,9 @@ private:
       }
       Tail += " }, \"" + cString(P.T.Guard) + "\"), " + ToUnit + ");";
       Edits.replace(From, end(GuardB - 1) - From, Head);
-      if (!P.T.Discrete)
+      if (P.T.Discrete)
+        recordComparisons(*Guard, P.T.Guard);
+      else
         lowerGuard(*Guard, P.T.Guard);
       Edits.replace(begin(GuardE), end(Semi) - begin(GuardE), Tail);
       break;
@@ -1173,6 +1182,17 @@ private:
       checkEquality(*N.L, Keep);
     if (N.R)
       checkEquality(*N.R, false);
+  }
+
+  /// The comparisons of a guard tested as written, for the dimension
+  /// check's messages.
+  void recordComparisons(const GuardNode &N, const std::string &Guard) {
+    if (N.K == GuardNode::Compare)
+      Comparisons.push_back({begin(N.Op), Guard});
+    if (N.L)
+      recordComparisons(*N.L, Guard);
+    if (N.R)
+      recordComparisons(*N.R, Guard);
   }
 
   /// The truth function of \p N: positive when it holds.

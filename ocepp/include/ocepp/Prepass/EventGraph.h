@@ -51,7 +51,9 @@ struct EventGraphTransition {
   int From = UnknownUnit, To = UnknownUnit; ///< unit indices
   /// The guard as written (comments dropped, each run of blanks one space).
   std::string Guard;
-  bool Discrete = false; ///< a guard that compares nothing: a true/false test
+  /// A true/false test, not a crossing: a guard that compares nothing, or
+  /// any guard out of an instant unit (no time passes there).
+  bool Discrete = false;
   unsigned Offset = 0;   ///< of the transition's first token
   unsigned ToOffset = 0; ///< of the name after '->'
 };
@@ -64,8 +66,9 @@ struct EventGraphDecl {
   std::vector<EventGraphTransition> Transitions; ///< in the order written
 };
 
-/// A comparison in a guard, which the pre-pass lowered to the difference of
-/// its two sides: the dimension check says "compare ... in the guard".
+/// A comparison in a guard, lowered to the difference of its two sides (or
+/// kept, in a guard tested as written): the dimension check says "compare
+/// ... in the guard".
 struct GuardComparison {
   unsigned Offset = 0; ///< of the operator in the .oce
   std::string Guard;   ///< the whole guard, as in EventGraphTransition
