@@ -31,3 +31,9 @@ gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
 oce_add_executable(oce_stdlib_tests stdlib/QuantitiesTest.oce stdlib/VectorsTest.oce)
 target_link_libraries(oce_stdlib_tests PRIVATE OCE::stdlib GTest::gtest_main)
 gtest_discover_tests(oce_stdlib_tests TEST_PREFIX "stdlib.")
+
+# Event graphs written with the eventgraph syntax, built through ocepp, run
+# against closed forms (the thesis's bouncing ball).
+oce_add_executable(oce_eventgraph_tests eventgraph/BouncingBallTest.oce)
+target_link_libraries(oce_eventgraph_tests PRIVATE OCE::stdlib GTest::gtest_main)
+gtest_discover_tests(oce_eventgraph_tests TEST_PREFIX "eventgraph.")
