@@ -246,6 +246,16 @@ private:
     Diags.report(ID, &File, Offset, Args);
   }
 
+  /// The edits of the graph being lowered; one the Rewriter refuses (it
+  /// would overlap another) is remembered, never silently lost.
+  void replace(unsigned Begin, unsigned Length, std::string With) {
+    if (!Edits.replace(Begin, Length, std::move(With)))
+      EditFailed = true;
+  }
+  void insert(unsigned At, std::string With) {
+    replace(At, 0, std::move(With));
+  }
+
   //===--- Where the construct is --------------------------------------===//
 
   /// A file that declares `eventgraph` (a type, an alias, a macro, a
@@ -392,15 +402,15 @@ private:
     // class Name : public ::oce::EventGraph { <parameters as members>;
     //   public: Name(...) : ... { oce_build(); }
     //   private: void oce_build() { <units and transitions> } };
-    Edits.replace(begin(P), end(LP) - begin(P),
-                  "class " + G.Name + " : public ::oce::EventGraph { ");
+    replace(begin(P), end(LP) - begin(P),
+            "class " + G.Name + " : public ::oce::EventGraph { ");
     for (unsigned C : Commas)
-      Edits.replace(begin(C), 1, ";");
+      replace(begin(C), 1, ";");
     std::string Head = Params.empty() ? "" : "; ";
     Head += "public: " + constructors(G.Name, Params) +
             "private: void oce_build() {";
-    Edits.replace(begin(RP), end(LB) - begin(RP), Head);
-    Edits.replace(begin(RB), 1, "} };");
+    replace(begin(RP), end(LB) - begin(RP), Head);
+    replace(begin(RB), 1, "} };");
 
     std::vector<PendingTransition> Pending;
     unsigned Q = LB + 1;
@@ -422,6 +432,9 @@ private:
       }
     }
     resolve(G, Pending);
+    if (EditFailed && Diags.errorCount() == ErrorsBefore)
+      report(DiagID::err_eg_internal, G.Offset, {G.Name});
+    EditFailed = false;
     if (Diags.errorCount() == ErrorsBefore)
       checkEventGraph(File, G, Diags);
     Graphs.push_back(std::move(G));
@@ -680,56 +693,51 @@ private:
              TailLength = end(Semi) - begin(CloseP);
     switch (*Kind) {
     case BehaviorKind::Ode:
-      Edits.replace(From, end(Open) - From,
-                    "::oce::OdeModel oce_model_" + Name + " = ");
-      Edits.replace(Tail, TailLength,
-                    "; " + Add + ", ::std::make_unique<::oce::OdeBehavior>(" +
-                        Quoted + ", ::std::move(oce_model_" + Name + ")));");
+      replace(From, end(Open) - From,
+              "::oce::OdeModel oce_model_" + Name + " = ");
+      replace(Tail, TailLength,
+              "; " + Add + ", ::std::make_unique<::oce::OdeBehavior>(" +
+                  Quoted + ", ::std::move(oce_model_" + Name + ")));");
       break;
     case BehaviorKind::Instant:
-      Edits.replace(From, end(Open) - From,
-                    Add + ", ::std::make_unique<::oce::InstantBehavior>(" +
-                        Quoted + ", [&](const ::oce::Clock &oce_clock) { " +
-                        TimeDeclarations);
-      Edits.replace(Tail, TailLength, "}));");
+      replace(From, end(Open) - From,
+              Add + ", ::std::make_unique<::oce::InstantBehavior>(" + Quoted +
+                  ", [&](const ::oce::Clock &oce_clock) { " + TimeDeclarations);
+      replace(Tail, TailLength, "}));");
       break;
     case BehaviorKind::Kinematic: {
       bool Step = Args.size() == 2;
-      Edits.replace(From, end(Open) - From,
-                    "::oce::KinematicBehavior::Script oce_script_" + Name +
-                        " = ");
+      replace(From, end(Open) - From,
+              "::oce::KinematicBehavior::Script oce_script_" + Name + " = ");
       if (Step)
-        Edits.replace(begin(Args[0].second), 1,
-                      "; const double oce_step_" + Name +
-                          " = ::oce::guard_value(");
-      Edits.replace(Tail, TailLength,
-                    std::string(Step ? ")" : "") + "; " + Add +
-                        ", ::std::make_unique<::oce::KinematicBehavior>(" +
-                        Quoted + ", ::std::move(oce_script_" + Name + ")" +
-                        (Step ? ", oce_step_" + Name : std::string()) + "));");
+        replace(begin(Args[0].second), 1,
+                "; const double oce_step_" + Name + " = ::oce::guard_value(");
+      replace(Tail, TailLength,
+              std::string(Step ? ")" : "") + "; " + Add +
+                  ", ::std::make_unique<::oce::KinematicBehavior>(" + Quoted +
+                  ", ::std::move(oce_script_" + Name + ")" +
+                  (Step ? ", oce_step_" + Name : std::string()) + "));");
       break;
     }
     case BehaviorKind::Stepped:
-      Edits.replace(From, end(Open) - From,
-                    "::oce::SteppedBehavior::Stepper oce_stepper_" + Name +
-                        " = ");
-      Edits.replace(begin(Args[0].second), 1,
-                    "; const double oce_step_" + Name +
-                        " = ::oce::guard_value(");
-      Edits.replace(begin(Args[1].second), 1,
-                    "); ::std::vector<::oce::OCE_Object *> oce_objects_" +
-                        Name + " = ");
-      Edits.replace(
-          Tail, TailLength,
-          "; " + Add + ", ::std::make_unique<::oce::SteppedBehavior>(" +
-              Quoted + ", ::std::move(oce_stepper_" + Name + "), oce_step_" +
-              Name + ", ::std::move(oce_objects_" + Name + ")));");
+      replace(From, end(Open) - From,
+              "::oce::SteppedBehavior::Stepper oce_stepper_" + Name + " = ");
+      replace(begin(Args[0].second), 1,
+              "; const double oce_step_" + Name + " = ::oce::guard_value(");
+      replace(begin(Args[1].second), 1,
+              "); ::std::vector<::oce::OCE_Object *> oce_objects_" + Name +
+                  " = ");
+      replace(Tail, TailLength,
+              "; " + Add + ", ::std::make_unique<::oce::SteppedBehavior>(" +
+                  Quoted + ", ::std::move(oce_stepper_" + Name +
+                  "), oce_step_" + Name + ", ::std::move(oce_objects_" + Name +
+                  ")));");
       break;
     case BehaviorKind::Graph:
-      Edits.replace(From, end(Open) - From,
-                    Add + ", ::std::unique_ptr<::oce::Behavior>(static_cast<"
-                          "::oce::EventGraph *>(new auto(");
-      Edits.replace(Tail, TailLength, "))));");
+      replace(From, end(Open) - From,
+              Add + ", ::std::unique_ptr<::oce::Behavior>(static_cast<"
+                    "::oce::EventGraph *>(new auto(");
+      replace(Tail, TailLength, "))));");
       break;
     }
     return Semi + 1;
@@ -774,8 +782,8 @@ private:
     unsigned Semi = To + 1;
     if (!punct(Semi, ';'))
       return missingSemi(To, End, "the start");
-    Edits.replace(begin(Q), end(Semi) - begin(Q),
-                  "::oce::EventGraph::start(oce_unit_" + P.ToName + ");");
+    replace(begin(Q), end(Semi) - begin(Q),
+            "::oce::EventGraph::start(oce_unit_" + P.ToName + ");");
     Pending.push_back(std::move(P));
     return Semi + 1;
   }
@@ -871,14 +879,13 @@ private:
     unsigned From = begin(Q);
     switch (P.T.K) {
     case EventGraphTransition::Always:
-      Edits.replace(From, end(Semi) - From,
-                    "::oce::EventGraph::transition(" + FromUnit + ", " +
-                        ToUnit + ");");
+      replace(From, end(Semi) - From,
+              "::oce::EventGraph::transition(" + FromUnit + ", " + ToUnit +
+                  ");");
       break;
     case EventGraphTransition::Zeno:
-      Edits.replace(From, end(Semi) - From,
-                    "::oce::EventGraph::onZeno(" + FromUnit + ", " + ToUnit +
-                        ");");
+      replace(From, end(Semi) - From,
+              "::oce::EventGraph::onZeno(" + FromUnit + ", " + ToUnit + ");");
       break;
     case EventGraphTransition::Guarded: {
       std::string Head = "::oce::EventGraph::transition(" + FromUnit + ", ";
@@ -902,12 +909,12 @@ private:
         Tail = ";";
       }
       Tail += " }, \"" + cString(P.T.Guard) + "\"), " + ToUnit + ");";
-      Edits.replace(From, end(GuardB - 1) - From, Head);
+      replace(From, end(GuardB - 1) - From, Head);
       if (P.T.Discrete)
         recordComparisons(*Guard, P.T.Guard);
       else
         lowerGuard(*Guard, P.T.Guard);
-      Edits.replace(begin(GuardE), end(Semi) - begin(GuardE), Tail);
+      replace(begin(GuardE), end(Semi) - begin(GuardE), Tail);
       break;
     }
     case EventGraphTransition::Start:
@@ -1198,24 +1205,24 @@ private:
   /// The truth function of \p N: positive when it holds.
   void lowerGuard(const GuardNode &N, const std::string &Guard) {
     if (!N.HasComparison) {
-      Edits.insert(begin(N.B), "::oce::guard_flag(");
-      Edits.insert(end(N.E - 1), ")");
+      insert(begin(N.B), "::oce::guard_flag(");
+      insert(end(N.E - 1), ")");
       return;
     }
     switch (N.K) {
     case GuardNode::Or:
     case GuardNode::And:
-      Edits.insert(begin(N.B), N.K == GuardNode::Or ? "::oce::guard_or("
-                                                    : "::oce::guard_and(");
+      insert(begin(N.B),
+             N.K == GuardNode::Or ? "::oce::guard_or(" : "::oce::guard_and(");
       lowerGuard(*N.L, Guard);
-      Edits.replace(begin(N.Op), end(N.Op + N.OpLen - 1) - begin(N.Op), ",");
+      replace(begin(N.Op), end(N.Op + N.OpLen - 1) - begin(N.Op), ",");
       lowerGuard(*N.R, Guard);
-      Edits.insert(end(N.E - 1), ")");
+      insert(end(N.E - 1), ")");
       return;
     case GuardNode::Not:
-      Edits.replace(begin(N.Op), end(N.Op) - begin(N.Op), "-(");
+      replace(begin(N.Op), end(N.Op) - begin(N.Op), "-(");
       lowerGuard(*N.L, Guard);
-      Edits.insert(end(N.E - 1), ")");
+      insert(end(N.E - 1), ")");
       return;
     case GuardNode::Paren:
       lowerGuard(*N.L, Guard);
@@ -1224,13 +1231,12 @@ private:
       // a >= b: a - b; a <= b: -(a - b), which is b - a, with the two
       // sides where they were written (and their columns).
       unsigned OpB = begin(N.Op), OpE = end(N.Op + N.OpLen - 1);
-      Edits.insert(begin(N.B), N.Cmp == GuardNode::Less
-                                   ? "-::oce::guard_value(("
-                                   : "::oce::guard_value((");
-      Edits.insert(end(N.Op - 1), ")");
-      Edits.replace(OpB, OpE - OpB, "-");
-      Edits.insert(begin(N.Op + N.OpLen), "(");
-      Edits.insert(end(N.E - 1), "))");
+      insert(begin(N.B), N.Cmp == GuardNode::Less ? "-::oce::guard_value(("
+                                                  : "::oce::guard_value((");
+      insert(end(N.Op - 1), ")");
+      replace(OpB, OpE - OpB, "-");
+      insert(begin(N.Op + N.OpLen), "(");
+      insert(end(N.E - 1), "))");
       Comparisons.push_back({OpB, Guard});
       return;
     }
@@ -1247,6 +1253,7 @@ private:
   std::vector<EventGraphDecl> &Graphs;
   std::vector<GuardComparison> &Comparisons;
   std::vector<unsigned> Sig; ///< the significant tokens' indices
+  bool EditFailed = false;
 };
 
 } // namespace
