@@ -473,6 +473,21 @@ private:
           Par.NameAt = NameEnd - 1;
           Par.Name = spell(Par.NameAt).str();
           checkParameterName(G, Par);
+          // A reference member bound to a default's temporary would dangle.
+          bool Reference = false;
+          int Args = 0; // template arguments: their '&' is not the member's
+          for (unsigned K = Start; K < Par.NameAt; ++K)
+            if (isOpener(K))
+              K = skip(K, Par.NameAt) - 1;
+            else if (punct(K, '<') && K > Start && isWord(K - 1))
+              ++Args;
+            else if (punct(K, '>') && Args > 0)
+              --Args;
+            else if (punct(K, '&') && Args == 0)
+              Reference = true;
+          if (Reference && Par.HasDefault)
+            report(DiagID::err_eg_param_reference_default, begin(Eq),
+                   {Par.Name, G.Name});
           if (SeenDefault && !Par.HasDefault)
             report(DiagID::err_eg_param_default, begin(Par.NameAt),
                    {Par.Name, G.Name});
