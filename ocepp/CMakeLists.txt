@@ -9,6 +9,8 @@ add_library(ocepp_lib STATIC
   lib/Basic/SourceFile.cpp
   lib/Dimension/Dimension.cpp
   lib/Prepass/DimensionLowering.cpp
+  lib/Prepass/EventGraphCheck.cpp
+  lib/Prepass/EventGraphLowering.cpp
   lib/Prepass/Prepass.cpp
   lib/Prepass/Scopes.cpp
   lib/Prepass/Rewriter.cpp
@@ -19,6 +21,7 @@ add_library(ocepp_lib STATIC
   lib/Frontend/LocationMapper.cpp
   lib/Analysis/Analysis.cpp
   lib/Analysis/DimensionCheck.cpp
+  lib/Emit/DotEmitter.cpp
   lib/Emit/Emitter.cpp
   lib/Verify/Verifier.cpp
   lib/Driver/Driver.cpp

@@ -16,6 +16,7 @@ add_executable(oce_runtime_tests
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp
   runtime/AnnealingTest.cpp
+  runtime/ConditionTest.cpp
   runtime/EventGraphTest.cpp
   runtime/GeneralizedFrameTest.cpp
   runtime/InverseDynamicsTest.cpp
@@ -37,7 +38,8 @@ add_executable(ocepp_unit_tests
   ocepp/EmitterTest.cpp
   ocepp/OptionsTest.cpp
   ocepp/VerifierTest.cpp
-  ocepp/DimensionTest.cpp)
+  ocepp/DimensionTest.cpp
+  ocepp/EventGraphTest.cpp)
 target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
 gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
 
@@ -45,3 +47,9 @@ gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
 oce_add_executable(oce_stdlib_tests stdlib/QuantitiesTest.oce stdlib/VectorsTest.oce)
 target_link_libraries(oce_stdlib_tests PRIVATE OCE::stdlib GTest::gtest_main)
 gtest_discover_tests(oce_stdlib_tests TEST_PREFIX "stdlib.")
+
+# Event graphs written with the eventgraph syntax, built through ocepp, run
+# against closed forms (the thesis's bouncing ball).
+oce_add_executable(oce_eventgraph_tests eventgraph/BouncingBallTest.oce)
+target_link_libraries(oce_eventgraph_tests PRIVATE OCE::stdlib GTest::gtest_main)
+gtest_discover_tests(oce_eventgraph_tests TEST_PREFIX "eventgraph.")

@@ -20,6 +20,7 @@
 #include "ocepp/Analysis/DimensionCheck.h"
 #include "ocepp/Dimension/Dimension.h"
 #include "ocepp/Prepass/DimensionLowering.h"
+#include "ocepp/Prepass/Prepass.h"
 
 #include "clang/AST/ASTContext.h"
 #include "clang/AST/DeclCXX.h"
@@ -562,8 +563,16 @@ private:
                              ? "take the remainder of"
                              : "compare";
       if (A.isKnown() && B.isKnown() && A.D != B.D) {
-        report(Loc, DiagID::err_dim_mismatch,
-               {Verb, describe(A, L), describe(B, R)});
+        // An eventgraph's guard 'a <= b', lowered to a - b or kept: say so.
+        if (const GuardComparison *G =
+                K == BO_Sub || BinaryOperator::isComparisonOp(K)
+                    ? guardAt(Loc, /*Lowered=*/K == BO_Sub)
+                    : nullptr)
+          report(Loc, DiagID::err_dim_guard,
+                 {describe(A, L), describe(B, R), shortGuard(G->Guard)});
+        else
+          report(Loc, DiagID::err_dim_mismatch,
+                 {Verb, describe(A, L), describe(B, R)});
         noteDeclared(A);
         noteDeclared(B);
         return DimInfo::poisoned();
@@ -573,8 +582,12 @@ private:
         const Expr *Other = A.isKnown() ? R : L;
         // Zero is zero in every unit: 'l > 0' is dimensionally sound.
         if (!Dim.D.isDimensionless() && !isLiteralZero(Other)) {
+          // A guard's sides are in parentheses the pre-pass wrote.
+          std::vector<const Expr *> Wrappers;
+          const Expr *Shown =
+              K == BO_Sub && guardAt(Loc, true) ? peel(Other, Wrappers) : Other;
           report(Other->getExprLoc(), DiagID::err_dim_unknown_operand,
-                 {"'" + text(Other) + "'", describe(Dim, A.isKnown() ? L : R)});
+                 {"'" + text(Shown) + "'", describe(Dim, A.isKnown() ? L : R)});
           noteDeclared(Dim);
           return DimInfo::poisoned();
         }
@@ -1042,6 +1055,30 @@ private:
     T.Record = To.Record;
     T.Alias = To.Alias;
     reportConvert(Loc, From, E, T);
+  }
+
+  /// The comparison of an eventgraph guard whose operator is at \p Loc:
+  /// the subtraction the pre-pass wrote for it (\p Lowered), or the
+  /// comparison as written.
+  const GuardComparison *guardAt(SourceLocation Loc, bool Lowered) const {
+    const PrepassResult &P = Ctx.prepass();
+    if (P.GuardComparisons.empty() || Loc.isInvalid())
+      return nullptr;
+    SourceLocation FileLoc = SM.getFileLoc(Loc);
+    if (SM.getFileID(FileLoc) != SM.getMainFileID())
+      return nullptr;
+    unsigned Out = SM.getFileOffset(FileLoc);
+    if (P.Lowered.Map.isVerbatim(Out) == Lowered)
+      return nullptr; // the user's own '-', or a comparison ocepp wrote
+    unsigned In = P.Lowered.Map.toOriginal(Out);
+    for (const GuardComparison &G : P.GuardComparisons)
+      if (G.Offset == In)
+        return &G;
+    return nullptr;
+  }
+
+  static std::string shortGuard(const std::string &G) {
+    return G.size() > 60 ? G.substr(0, 57) + "..." : G;
   }
 
   void report(SourceLocation Loc, DiagID ID, llvm::ArrayRef<std::string> Args) {
