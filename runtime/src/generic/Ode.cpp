@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <sstream>
 
@@ -52,6 +53,9 @@ struct GenericOde::Impl {
   SUNNonlinearSolver NLS = nullptr;
   ARKodeButcherTable Table = nullptr;
   std::string LastMessage; ///< from the error handler
+  /// An exception from the user's f or g, held while it cannot cross
+  /// SUNDIALS' C frames; rethrown once the integrator has returned.
+  std::exception_ptr Thrown;
   const OdeFunction *Fn = nullptr;
   const OdeRootFunction *Gn = nullptr;
   int RootCount = 0;
@@ -91,7 +95,12 @@ int rhs(realtype X, N_Vector Y, N_Vector YDot, void *Data) {
   auto *P = static_cast<GenericOde::Impl *>(Data);
   P->YIn = view(Y);
   P->DyDx.setZero(P->YIn.size());
-  (*P->Fn)(X, P->YIn, P->DyDx);
+  try {
+    (*P->Fn)(X, P->YIn, P->DyDx);
+  } catch (...) {
+    P->Thrown = std::current_exception();
+    return -1; // unrecoverable: the integrator returns at once
+  }
   if (P->DyDx.size() != P->YIn.size())
     return -1; // an unrecoverable error: f resized its output
   view(YDot) = P->DyDx;
@@ -102,7 +111,12 @@ int roots(realtype X, N_Vector Y, realtype *G, void *Data) {
   auto *P = static_cast<GenericOde::Impl *>(Data);
   P->YIn = view(Y);
   P->GOut.setZero(P->RootCount);
-  (*P->Gn)(X, P->YIn, P->GOut);
+  try {
+    (*P->Gn)(X, P->YIn, P->GOut);
+  } catch (...) {
+    P->Thrown = std::current_exception();
+    return -1;
+  }
   if (P->GOut.size() != P->RootCount)
     return -1;
   for (Eigen::Index I = 0; I < P->GOut.size(); ++I)
@@ -256,6 +270,11 @@ void GenericOde::prepare(double X, const Eigen::VectorXd &Y,
 }
 
 void GenericOde::fail(int Flag, double Reached, double X) const {
+  if (P->Thrown) { // the user's own error, as it was thrown
+    std::exception_ptr E = P->Thrown;
+    P->Thrown = nullptr;
+    std::rethrow_exception(E);
+  }
   double H = 0;
   if (P->Cvode)
     CVodeGetLastStep(P->Mem, &H);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace {
 
@@ -223,6 +224,31 @@ TEST(GenericOde, BadInputIsAnError) {
               std::string::npos)
         << E.what();
   }
+}
+
+TEST(GenericOde, AnExceptionFromTheUsersFunctionComesOutOfSolve) {
+  struct Broken : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  oce::GenericOde Ode(
+      1, 0.0,
+      [](double X, const Eigen::VectorXd &, Eigen::VectorXd &D) {
+        if (X > 0.5)
+          throw Broken("f gave up at x > 0.5");
+        D << 1.0;
+      },
+      1e-8);
+  Eigen::VectorXd Y(1);
+  Y << 0.0;
+  EXPECT_THROW(Ode.solveTo(1.0, Y), Broken);
+  double X = 0.25;
+  Y << 0.0;
+  oce::GenericOde Fine(
+      1, 0.0,
+      [](double, const Eigen::VectorXd &, Eigen::VectorXd &D) { D << 1.0; },
+      1e-8);
+  Fine.solve(X, Y);
+  EXPECT_NEAR(Y[0], 0.25, 1e-12);
 }
 
 } // namespace
