@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
+#include <utility>
 
 namespace oce {
 
@@ -42,8 +45,24 @@ ID_FlexibleBody::ID_FlexibleBody(double M, PositionFunction Position, int U,
         for (int A = 0; A < 8; ++A)
           for (int B = A + 1; B < 8; ++B)
             Springs.push_back({Corner[A], Corner[B], K,
-                               magnitude(X[Corner[B]] - X[Corner[A]])});
+                               magnitude(X[Corner[B]] - X[Corner[A]]), C});
       }
+  // Springs on the same pair act as one: join them, in the order of their
+  // first points (neighbouring memory for neighbouring springs).
+  std::map<std::pair<int, int>, std::size_t> Index;
+  for (const F_Spring &S : Springs) {
+    auto Key = std::minmax(S.A, S.B);
+    auto [It, New] = Index.emplace(Key, Joined.size());
+    if (New)
+      Joined.push_back({Key.first, Key.second, 0.0,
+                        magnitude(X[Key.second] - X[Key.first]), 0.0});
+    Joined[It->second].K += S.K;
+    Joined[It->second].Damping += S.Damping;
+  }
+  std::sort(Joined.begin(), Joined.end(),
+            [](const F_Spring &L, const F_Spring &R) {
+              return std::tie(L.A, L.B) < std::tie(R.A, R.B);
+            });
 }
 
 void ID_FlexibleBody::writeState(double *Y) const {
@@ -67,15 +86,15 @@ void ID_FlexibleBody::computeExternalForces(double T) {
     Field += NodeMass * G->acceleration();
   std::fill(F.begin(), F.end(), Field);
   const double InvM = 1.0 / NodeMass;
-  for (const F_Spring &S : Springs) {
+  for (const F_Spring &S : Joined) {
     Eigen::Vector3d D = X[S.B].eigen() - X[S.A].eigen();
     double Len = D.norm();
     if (Len == 0)
       continue; // coincident points: no direction to pull in
     Eigen::Vector3d U = D / Len;
     double Tension = S.K * (Len - S.RestLength);
-    if (Damping > 0)
-      Tension += Damping * U.dot((P[S.B].eigen() - P[S.A].eigen()) * InvM);
+    if (S.Damping > 0)
+      Tension += S.Damping * U.dot((P[S.B].eigen() - P[S.A].eigen()) * InvM);
     F[S.A].eigen() += Tension * U;
     F[S.B].eigen() -= Tension * U;
   }
@@ -166,7 +185,7 @@ double ID_FlexibleBody::potentialEnergy() const {
   for (const Field_Force *G : Fields)
     for (const Vector3 &Xn : X)
       U -= NodeMass * dot(G->acceleration(), Xn);
-  for (const F_Spring &S : Springs) {
+  for (const F_Spring &S : Joined) {
     double Stretch = magnitude(X[S.B] - X[S.A]) - S.RestLength;
     U += 0.5 * S.K * Stretch * Stretch;
   }

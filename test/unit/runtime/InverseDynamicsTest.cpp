@@ -183,6 +183,73 @@ TEST(InverseDynamics, UserDeviationWithDerivativesByAD) {
   EXPECT_LT(WorstE / (1.0 * G * 0.5), 1e-4);
 }
 
+TEST(InverseDynamics, FlexibleBodyForcesAreThoseOfEverySpring) {
+  // A 4 x 3 x 3 lattice, deformed and moving: the forces (computed on the
+  // joined springs) against the sum over the thesis's 28 springs of every
+  // hexahedron, damping included, and the spring energy's gradient.
+  const double K = 250.0, C = 0.7;
+  oce::ID_FBody Cube(2.0, Vector3(0, 0, 0), Vector3(1.0, 0.8, 0.6), 4, 3, 3, K,
+                     C);
+  const int N = Cube.nodeCount();
+  ASSERT_EQ(Cube.springs().size(), 3u * 2u * 2u * 28u);
+  // Unique pairs: 3 * 3 * 3 edges in x, ... fewer than the thesis's list.
+  EXPECT_LT(Cube.joinedSprings().size(), Cube.springs().size());
+  std::vector<double> Y(Cube.stateSize());
+  Cube.writeState(Y.data());
+  for (int I = 0; I < N; ++I)
+    for (int A = 0; A < 3; ++A) {
+      Y[6 * I + A] += 0.05 * std::sin(1.7 * I + 2.3 * A);    // position
+      Y[6 * I + 3 + A] = 0.01 * std::cos(0.9 * I + 1.1 * A); // momentum
+    }
+  Cube.readState(Y.data());
+  Cube.computeExternalForces(0.0);
+  std::vector<double> DY(Y.size());
+  Cube.derivative(DY.data());
+  const double M = 2.0 / N;
+  std::vector<Eigen::Vector3d> Expected(N, Eigen::Vector3d::Zero());
+  double Energy = 0;
+  for (const oce::F_Spring &S : Cube.springs()) {
+    Eigen::Vector3d D =
+        Cube.nodePosition(S.B).eigen() - Cube.nodePosition(S.A).eigen();
+    Eigen::Vector3d U = D.normalized();
+    Eigen::Vector3d Dv =
+        Cube.nodeVelocity(S.B).eigen() - Cube.nodeVelocity(S.A).eigen();
+    double Tension = K * (D.norm() - S.RestLength) + C * U.dot(Dv);
+    Expected[S.A] += Tension * U;
+    Expected[S.B] -= Tension * U;
+    Energy += 0.5 * K * std::pow(D.norm() - S.RestLength, 2);
+  }
+  double Worst = 0, Scale = 0;
+  for (int I = 0; I < N; ++I) {
+    Eigen::Vector3d F(DY[6 * I + 3], DY[6 * I + 4], DY[6 * I + 5]);
+    Worst = std::max(Worst, (F - Expected[I]).norm());
+    Scale = std::max(Scale, Expected[I].norm());
+    EXPECT_NEAR(DY[6 * I], Y[6 * I + 3] / M, 1e-12);
+  }
+  ASSERT_GT(Scale, 1.0);
+  EXPECT_LT(Worst, 1e-12 * Scale);
+  EXPECT_NEAR(Cube.potentialEnergy(), Energy, 1e-12 * Energy);
+  // The elastic force is -dU/dx (central differences on one coordinate).
+  oce::ID_FBody Still(2.0, Vector3(0, 0, 0), Vector3(1.0, 0.8, 0.6), 4, 3, 3,
+                      K);
+  for (int I = 0; I < N; ++I)
+    for (int A = 3; A < 6; ++A)
+      Y[6 * I + A] = 0;
+  const int Node = 17, Axis = 1;
+  const double H = 1e-6;
+  Y[6 * Node + Axis] += H;
+  Still.readState(Y.data());
+  double Up = Still.potentialEnergy();
+  Y[6 * Node + Axis] -= 2 * H;
+  Still.readState(Y.data());
+  double Down = Still.potentialEnergy();
+  Y[6 * Node + Axis] += H;
+  Still.readState(Y.data());
+  Still.computeExternalForces(0.0);
+  Still.derivative(DY.data());
+  EXPECT_NEAR(DY[6 * Node + 3 + Axis], -(Up - Down) / (2 * H), 1e-6);
+}
+
 TEST(InverseDynamics, FlexibleCubeHangsFromANail) {
   oce::ID_FBody Cube(1.0, Vector3(0, 0, -1), Vector3(1, 1, 0), 3, 3, 3, 300.0,
                      0.5);

@@ -25,10 +25,11 @@
 
 namespace oce {
 
-/// A spring of the lattice between points A and B.
+/// A spring of the lattice between points A and B, with its damping
+/// coefficient along it.
 struct F_Spring {
   int A = 0, B = 0;
-  double K = 0, RestLength = 0;
+  double K = 0, RestLength = 0, Damping = 0;
 };
 
 class ID_FlexibleBody : public ID_Body {
@@ -43,9 +44,17 @@ public:
   int node(int I, int J, int K) const { return (K * Nv + J) * Nu + I; }
   const Vector3 &nodePosition(int N) const { return X[N]; }
   Vector3 nodeVelocity(int N) const { return P[N] / NodeMass; }
+  /// The thesis's springs: 28 for each hexahedron, so a pair of points
+  /// that two or four hexahedra share (a face diagonal, an edge) has two or
+  /// four.
   const std::vector<F_Spring> &springs() const { return Springs; }
+  /// The springs the forces are computed on: those of one pair joined into
+  /// one (their constants and damping add; their rest lengths are the
+  /// same), which is the same force at about half the cost.
+  const std::vector<F_Spring> &joinedSprings() const { return Joined; }
   /// The spring constant of every spring, and the damping coefficient.
   double springConstant() const { return KSpring; }
+  double damping() const { return Damping; }
 
   int stateSize() const override { return 6 * nodeCount(); }
   void writeState(double *Y) const override;
@@ -78,7 +87,7 @@ private:
   double Mass, NodeMass, KSpring, Damping;
   int Nu, Nv, Nw;
   std::vector<Vector3> X, P, F;
-  std::vector<F_Spring> Springs;
+  std::vector<F_Spring> Springs, Joined;
 };
 
 /// The thesis's flexible box between two corners (rest shape), with
