@@ -10,6 +10,7 @@ add_library(oce_runtime
   src/core/StateArchive.cpp
   src/generic/Dae.cpp
   src/generic/LinearSystem.cpp
+  src/generic/NVectorKernels.cpp
   src/generic/Ode.cpp
   src/generic/Optimize.cpp
   src/generic/Roots.cpp

@@ -8,6 +8,7 @@ add_executable(oce_runtime_tests
   runtime/MatrixTest.cpp
   runtime/RotationTest.cpp
   runtime/OdeTest.cpp
+  runtime/NVectorKernelsTest.cpp
   runtime/DaeTest.cpp
   runtime/OptimizeTest.cpp
   runtime/RootsTest.cpp
@@ -21,6 +22,9 @@ add_executable(oce_runtime_tests
   runtime/InverseDynamicsTest.cpp
   runtime/SubsystemsTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
+# NVectorKernelsTest checks a header private to the runtime's sources.
+target_include_directories(oce_runtime_tests PRIVATE
+  ${PROJECT_SOURCE_DIR}/runtime/src/generic)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 
 # Expressions that must not allocate, counted by Eigen's EIGEN_RUNTIME_NO_MALLOC

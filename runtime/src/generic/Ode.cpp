@@ -9,6 +9,8 @@
 
 #include "oce/generic/Ode.h"
 
+#include "NVectorKernels.h"
+
 #include <arkode/arkode_butcher.h>
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
@@ -184,6 +186,9 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
   P->Y = N_VNew_Serial(N, P->Ctx);
   P->ATol = N_VNew_Serial(N, P->Ctx);
   P->Dky = N_VNew_Serial(N, P->Ctx);
+  // Before the integrator clones Y for its own vectors: see NVectorKernels.h.
+  for (N_Vector V : {P->Y, P->ATol, P->Dky})
+    detail::useCompiledKernels(V);
   view(P->Y) = Y0;
   view(P->ATol) = ATol;
   P->Cvode = Active == OdeMethod::Adams || Active == OdeMethod::BDF;
