@@ -87,16 +87,29 @@ void ID_FlexibleBody::computeExternalForces(double T) {
   std::fill(F.begin(), F.end(), Field);
   const double InvM = 1.0 / NodeMass;
   for (const F_Spring &S : Joined) {
-    Eigen::Vector3d D = X[S.B].eigen() - X[S.A].eigen();
-    double Len = D.norm();
-    if (Len == 0)
+    const Eigen::Vector3d &XA = X[S.A].eigen(), &XB = X[S.B].eigen();
+    const double DX = XB.x() - XA.x(), DY = XB.y() - XA.y(),
+                 DZ = XB.z() - XA.z();
+    const double Len2 = DX * DX + DY * DY + DZ * DZ;
+    if (Len2 == 0)
       continue; // coincident points: no direction to pull in
-    Eigen::Vector3d U = D / Len;
-    double Tension = S.K * (Len - S.RestLength);
-    if (S.Damping > 0)
-      Tension += S.Damping * U.dot((P[S.B].eigen() - P[S.A].eigen()) * InvM);
-    F[S.A].eigen() += Tension * U;
-    F[S.B].eigen() -= Tension * U;
+    const double InvLen = 1.0 / std::sqrt(Len2);
+    double Tension = S.K * (Len2 * InvLen - S.RestLength);
+    if (S.Damping > 0) {
+      const Eigen::Vector3d &PA = P[S.A].eigen(), &PB = P[S.B].eigen();
+      Tension += S.Damping * InvM * InvLen *
+                 (DX * (PB.x() - PA.x()) + DY * (PB.y() - PA.y()) +
+                  DZ * (PB.z() - PA.z()));
+    }
+    // Tension along the unit vector D / |D|.
+    const double T = Tension * InvLen;
+    Eigen::Vector3d &FA = F[S.A].eigen(), &FB = F[S.B].eigen();
+    FA.x() += T * DX;
+    FA.y() += T * DY;
+    FA.z() += T * DZ;
+    FB.x() -= T * DX;
+    FB.y() -= T * DY;
+    FB.z() -= T * DZ;
   }
   for (const Point_force *PF : PointForces)
     applyForce(PF->point(), PF->at(T));
