@@ -48,6 +48,7 @@ target_link_libraries(oce_runtime PUBLIC
   SUNDIALS::generic_shared SUNDIALS::cvode_shared SUNDIALS::arkode_shared
   SUNDIALS::kinsol_shared SUNDIALS::ida_shared
   SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  SUNDIALS::sunlinsolspgmr_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
   NLopt::nlopt Boost::headers LAPACK::LAPACK)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)

@@ -93,11 +93,14 @@ void InverseDynamics::setTimeConstant(double Tau) {
   DefaultTau = Tau;
 }
 
-void InverseDynamics::setIntegrator(OdeMethod M, double Tol) {
+void InverseDynamics::setIntegrator(OdeMethod M, double Tol, int Order) {
   if (!(Tol > 0))
     throw Error("InverseDynamics: the tolerance must be positive");
+  if (Order < 0)
+    throw Error("InverseDynamics: the order must not be negative");
   Method = M;
   Tolerance = Tol;
+  MaxOrder = Order;
   Ode.reset();
 }
 
@@ -301,6 +304,8 @@ void InverseDynamics::simulate(double T0, double T1, double Dt,
           evaluate(T, Y, DY);
         },
         Tolerance);
+    if (MaxOrder > 0)
+      Ode->setMaxOrder(MaxOrder);
     Now = T0;
   }
   const long Frames = static_cast<long>(std::ceil((T1 - T0) / Dt - 1e-9));

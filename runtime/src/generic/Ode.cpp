@@ -18,9 +18,11 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -40,6 +42,8 @@ const char *methodName(OdeMethod M) {
     return "RungeKutta5";
   case OdeMethod::Euler:
     return "Euler";
+  case OdeMethod::BDFKrylov:
+    return "BDFKrylov";
   }
   return "unknown";
 }
@@ -117,17 +121,21 @@ void handler(int, const char *, const char *Function, char *Msg, void *Data) {
   P->LastMessage = std::string(Function) + ": " + Msg;
 }
 
+bool isBdf(OdeMethod M) {
+  return M == OdeMethod::BDF || M == OdeMethod::BDFKrylov;
+}
+
 std::string suggestion(OdeMethod M, int Flag) {
-  if (Flag == CV_TOO_MUCH_WORK && M != OdeMethod::BDF)
+  if (Flag == CV_TOO_MUCH_WORK && !isBdf(M))
     return "; the problem may be stiff: try OdeMethod::BDF";
   if (Flag == CV_TOO_MUCH_WORK)
     return "; raise the tolerance or check f for a singularity";
   if (Flag == CV_TOO_MUCH_ACC)
     return "; the tolerance is below what double precision allows: raise it";
   if (Flag == CV_ERR_FAILURE || Flag == CV_CONV_FAILURE)
-    return M == OdeMethod::BDF ? "; check f and its Jacobian near this time"
-                               : "; the problem may be stiff: try "
-                                 "OdeMethod::BDF";
+    return isBdf(M) ? "; check f and its Jacobian near this time"
+                    : "; the problem may be stiff: try "
+                      "OdeMethod::BDF";
   if (Flag == CV_RHSFUNC_FAIL || Flag == CV_REPTD_RHSFUNC_ERR ||
       Flag == CV_UNREC_RHSFUNC_ERR || Flag == CV_FIRST_RHSFUNC_ERR)
     return "; f returned NaN or Inf, or resized its output";
@@ -170,6 +178,22 @@ void GenericOde::setTolerances(double R, const Eigen::VectorXd &A) {
   P.reset(); // takes effect at the next solve, from the current state
 }
 
+void GenericOde::setMaxOrder(int Order) {
+  if (Order < 0)
+    throw OdeError("GenericOde::setMaxOrder: the order must not be negative "
+                   "(0: the method's own limit)");
+  MaxOrder = Order;
+  P.reset(); // takes effect at the next solve, from the current state
+}
+
+void GenericOde::setKrylovDimension(int MaxL) {
+  if (MaxL < 0)
+    throw OdeError("GenericOde::setKrylovDimension: the dimension must not "
+                   "be negative (0: SUNDIALS' default)");
+  KrylovDimension = MaxL;
+  P.reset(); // takes effect at the next solve, from the current state
+}
+
 void GenericOde::setRootFunction(int Count, OdeRootFunction RootFn) {
   RootCount = Count;
   G = std::move(RootFn);
@@ -191,19 +215,27 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
     detail::useCompiledKernels(V);
   view(P->Y) = Y0;
   view(P->ATol) = ATol;
-  P->Cvode = Active == OdeMethod::Adams || Active == OdeMethod::BDF;
+  P->Cvode = Active == OdeMethod::Adams || isBdf(Active);
   int Flag = 0;
   if (P->Cvode) {
-    P->Mem = CVodeCreate(Active == OdeMethod::BDF ? CV_BDF : CV_ADAMS, P->Ctx);
+    P->Mem = CVodeCreate(isBdf(Active) ? CV_BDF : CV_ADAMS, P->Ctx);
     Flag |= CVodeInit(P->Mem, rhs, CurrentX, P->Y);
     Flag |= CVodeSetUserData(P->Mem, P.get());
     Flag |= CVodeSetErrHandlerFn(P->Mem, handler, P.get());
     Flag |= CVodeSVtolerances(P->Mem, RTol, P->ATol);
     Flag |= CVodeSetMaxNumSteps(P->Mem, 100000);
+    if (MaxOrder > 0) // CVODE keeps its own limit if this one is higher
+      Flag |=
+          CVodeSetMaxOrd(P->Mem, std::min(MaxOrder, isBdf(Active) ? 5 : 12));
     if (Active == OdeMethod::BDF) {
       P->A = SUNDenseMatrix(N, N, P->Ctx);
       P->LS = SUNLinSol_Dense(P->Y, P->A, P->Ctx);
       Flag |= CVodeSetLinearSolver(P->Mem, P->LS, P->A);
+    } else if (Active == OdeMethod::BDFKrylov) {
+      // Matrix-free: no SUNMatrix, J v by CVODE's difference quotient.
+      P->LS = SUNLinSol_SPGMR(P->Y, SUN_PREC_NONE, KrylovDimension, P->Ctx);
+      Flag |= P->LS ? 0 : -1;
+      Flag |= CVodeSetLinearSolver(P->Mem, P->LS, nullptr);
     } else {
       P->NLS = SUNNonlinSol_FixedPoint(P->Y, 0, P->Ctx);
       Flag |= CVodeSetNonlinearSolver(P->Mem, P->NLS);
@@ -438,10 +470,19 @@ OdeStatistics GenericOde::statistics() const {
   if (P->Cvode) {
     CVodeGetNumSteps(P->Mem, &Now.Steps);
     CVodeGetNumRhsEvals(P->Mem, &Now.RhsEvaluations);
+    if (isBdf(Active)) { // and the linear solver's difference quotients
+      long Lin = 0;
+      CVodeGetNumLinRhsEvals(P->Mem, &Lin);
+      Now.RhsEvaluations += Lin;
+    }
     CVodeGetNumErrTestFails(P->Mem, &Now.ErrorTestFailures);
     CVodeGetLastStep(P->Mem, &Now.LastStep);
     if (Active == OdeMethod::BDF)
       CVodeGetNumJacEvals(P->Mem, &Now.JacobianEvaluations);
+    if (Active == OdeMethod::BDFKrylov) {
+      CVodeGetNumLinIters(P->Mem, &Now.LinearIterations);
+      CVodeGetNumLinConvFails(P->Mem, &Now.LinearConvergenceFailures);
+    }
   } else {
     ERKStepGetNumSteps(P->Mem, &Now.Steps);
     ERKStepGetNumRhsEvals(P->Mem, &Now.RhsEvaluations);
@@ -452,6 +493,8 @@ OdeStatistics GenericOde::statistics() const {
   S.RhsEvaluations += Now.RhsEvaluations;
   S.JacobianEvaluations += Now.JacobianEvaluations;
   S.ErrorTestFailures += Now.ErrorTestFailures;
+  S.LinearIterations += Now.LinearIterations;
+  S.LinearConvergenceFailures += Now.LinearConvergenceFailures;
   S.LastStep = Now.LastStep;
   return S;
 }

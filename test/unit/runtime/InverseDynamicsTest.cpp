@@ -269,6 +269,46 @@ TEST(InverseDynamics, FlexibleCubeHangsFromANail) {
   EXPECT_LT(Cube.nodePosition(Cube.node(2, 2, 2)).z(), -0.1);
 }
 
+TEST(InverseDynamics, StiffLatticeNeedsAnImplicitIntegrator) {
+  // A 6^3 cube nailed at a corner, springs 10x scene S2's (no damping):
+  // its fastest modes are near 6000 rad/s, several times 1 / (1 ms). The
+  // system is conservative, so its energy must not grow. Adams with its
+  // fixed-point iteration feeds those modes (here by about 0.09 m g L in
+  // the first second, and on); BDF of order 2 with GMRES keeps the energy
+  // and the nail.
+  auto Run = [](oce::OdeMethod M, double Tol, int Order, double &Rise,
+                double &Nail) {
+    oce::ID_FBody Cube(1.0, Vector3(0, 0, -1), Vector3(1, 1, 0), 6, 6, 6,
+                       10 * 3000.0 / 5);
+    oce::Field_Force Gravity(Vector3(0, 0, -G));
+    Cube.add_force(Gravity);
+    oce::ID_Nail Pin(Vector3(0, 0, 0));
+    oce::ID_Point Corner(Vector3(0, 0, 0), Cube);
+    oce::InverseDynamics System;
+    System.setIntegrator(M, Tol, Order);
+    System.add_body(Cube);
+    System.PointToNail(Pin, Corner);
+    const double E0 = System.energy();
+    Rise = Nail = 0;
+    System.simulate(0.0, 1.0, 1e-3, [&](double) {
+      Rise = std::max(Rise, (System.energy() - E0) / (1.0 * G * 1.0));
+      Nail = std::max(Nail, distance(Corner.world(), Pin.position()));
+    });
+    return System.statistics();
+  };
+  double Rise = 0, Nail = 0;
+  oce::InverseDynamicsStatistics St =
+      Run(oce::OdeMethod::BDFKrylov, 1e-6, 2, Rise, Nail);
+  EXPECT_GT(St.Integrator.LinearIterations, 0);
+  EXPECT_LT(Rise, 1e-5); // of m g L
+  EXPECT_LT(Nail, 1e-9);
+  Run(oce::OdeMethod::Adams, 1e-6, 0, Rise, Nail);
+  EXPECT_GT(Rise, 0.01);
+  EXPECT_THROW(
+      oce::InverseDynamics().setIntegrator(oce::OdeMethod::BDF, 1e-6, -1),
+      oce::Error);
+}
+
 TEST(InverseDynamics, RigidAndFlexibleBodiesMix) {
   // Thesis fig. 8.3: a cylinder pendulum nailed at one end, a flexible
   // cube hanging from its free end.

@@ -34,8 +34,8 @@ TEST(GenericOde, ThesisInterfaceDefaultsToAdams) {
 }
 
 TEST(GenericOde, EveryMethodSolvesTheOscillator) {
-  for (OdeMethod M : {OdeMethod::Adams, OdeMethod::BDF, OdeMethod::RungeKutta5,
-                      OdeMethod::Euler}) {
+  for (OdeMethod M : {OdeMethod::Adams, OdeMethod::BDF, OdeMethod::BDFKrylov,
+                      OdeMethod::RungeKutta5, OdeMethod::Euler}) {
     GenericOde Ode(M, 2, 0.0, oscillator, 1e-9);
     if (M == OdeMethod::Euler)
       Ode.setEulerStep(1e-5);
@@ -151,6 +151,109 @@ TEST(GenericOde, StiffRobertsonWithBDFMatchesSundialsExample) {
   oce::OdeStatistics S = Ode.statistics();
   EXPECT_GT(S.JacobianEvaluations, 0);
   EXPECT_LT(S.Steps, 2000); // the example took 542
+}
+
+/// The heat equation u_t = u_xx on (0, 1), u = 0 at both ends, on N
+/// interior points: stiff (its fastest mode decays at 4 / dx^2).
+struct Heat {
+  int N;
+  double Dx;
+  explicit Heat(int N) : N(N), Dx(1.0 / (N + 1)) {}
+  void operator()(double, const VectorXd &U, VectorXd &D) const {
+    for (int I = 0; I < N; ++I) {
+      double L = I > 0 ? U(I - 1) : 0.0, R = I + 1 < N ? U(I + 1) : 0.0;
+      D(I) = (L - 2 * U(I) + R) / (Dx * Dx);
+    }
+  }
+  /// The semi-discrete equations' exact solution from sin(pi x) +
+  /// sin(K pi x): each mode k decays at 4 / dx^2 sin^2(k pi dx / 2).
+  VectorXd exact(double T, int K) const {
+    VectorXd U(N);
+    for (int I = 0; I < N; ++I) {
+      double X = (I + 1) * Dx;
+      U(I) = 0;
+      for (int Mode : {1, K}) {
+        double S = std::sin(Mode * M_PI * Dx / 2);
+        U(I) +=
+            std::sin(Mode * M_PI * X) * std::exp(-4 / (Dx * Dx) * S * S * T);
+      }
+    }
+    return U;
+  }
+};
+
+TEST(GenericOde, BDFKrylovSolvesAStiffProblemWithoutAMatrix) {
+  const Heat H(199);
+  auto Run = [&H](OdeMethod M) {
+    GenericOde Ode(M, H.N, 0.0, H, 1e-8);
+    VectorXd U = H.exact(0.0, 150);
+    Ode.solveTo(0.1, U);
+    // A thousand times the tolerance: the global error of many steps.
+    EXPECT_LT((U - H.exact(0.1, 150)).cwiseAbs().maxCoeff(), 1e-5)
+        << oce::methodName(M);
+    return Ode.statistics();
+  };
+  oce::OdeStatistics Krylov = Run(OdeMethod::BDFKrylov);
+  oce::OdeStatistics Adams = Run(OdeMethod::Adams);
+  // Matrix-free: GMRES iterations, no Jacobian; the difference quotients
+  // are counted among the evaluations of f.
+  EXPECT_GT(Krylov.LinearIterations, 0);
+  EXPECT_EQ(Krylov.JacobianEvaluations, 0);
+  EXPECT_GT(Krylov.RhsEvaluations, Krylov.Steps + Krylov.LinearIterations);
+  // Adams is held to steps of about 1 / |fastest rate| (6e-6 s here).
+  EXPECT_GT(Adams.Steps, 20 * Krylov.Steps)
+      << Adams.Steps << " Adams steps, " << Krylov.Steps << " BDFKrylov";
+}
+
+/// Undamped oscillators x'' = -w_k^2 x, w_k from 1 to 3000 rad/s (the
+/// spread of a mass-spring lattice's modes), and their total energy.
+struct Oscillators {
+  static constexpr int K = 24;
+  double W[K];
+  Oscillators() {
+    for (int I = 0; I < K; ++I)
+      W[I] = std::pow(3000.0, double(I) / (K - 1));
+  }
+  void operator()(double, const VectorXd &Y, VectorXd &D) const {
+    for (int I = 0; I < K; ++I) {
+      D(2 * I) = Y(2 * I + 1);
+      D(2 * I + 1) = -W[I] * W[I] * Y(2 * I);
+    }
+  }
+  double energy(const VectorXd &Y) const {
+    double E = 0;
+    for (int I = 0; I < K; ++I)
+      E += 0.5 *
+           (W[I] * W[I] * Y(2 * I) * Y(2 * I) + Y(2 * I + 1) * Y(2 * I + 1));
+    return E;
+  }
+};
+
+TEST(GenericOde, BDFOfOrderTwoNeverFeedsAnUndampedMode) {
+  // Every mode starts with the same energy. BDF of order 1 and 2 is
+  // A-stable: each mode's energy can only decay; order 3 to 5 amplifies
+  // modes with w h of order 1, so some grow.
+  const Oscillators O;
+  VectorXd Y0(2 * O.K);
+  for (int I = 0; I < O.K; ++I) {
+    Y0(2 * I) = 1.0 / O.W[I];
+    Y0(2 * I + 1) = 0.0;
+  }
+  auto Growth = [&](int Order) {
+    GenericOde Ode(OdeMethod::BDF, 2 * O.K, 0.0, O, 1e-4);
+    Ode.setMaxOrder(Order);
+    VectorXd Y = Y0;
+    double Worst = 0;
+    for (int F = 1; F <= 40; ++F) {
+      Ode.solveTo(0.05 * F, Y);
+      Worst = std::max(Worst, O.energy(Y) / O.energy(Y0));
+    }
+    return Worst;
+  };
+  EXPECT_LE(Growth(2), 1.0 + 1e-3);
+  EXPECT_GT(Growth(0), 1.1); // CVODE's own limit, 5
+  EXPECT_THROW(GenericOde(OdeMethod::BDF, 1, 0.0, decay, 1e-6).setMaxOrder(-1),
+               oce::OdeError);
 }
 
 TEST(GenericOde, AutomaticSwitchesToBDFOnAStiffProblem) {

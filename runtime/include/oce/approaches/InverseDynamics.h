@@ -76,8 +76,10 @@ public:
   /// The default time constant of constraints that give none (0.01 s).
   void setTimeConstant(double Tau);
   double timeConstant() const { return DefaultTau; }
-  /// The integrator and its tolerance (Adams, 1e-9 by default).
-  void setIntegrator(OdeMethod M, double Tolerance);
+  /// The integrator, its tolerance and its highest order (Adams, 1e-9 and
+  /// the method's own limit by default; see docs/dynamics.md for which to
+  /// choose for flexible bodies).
+  void setIntegrator(OdeMethod M, double Tolerance, int MaxOrder = 0);
 
   const std::vector<ID_Body *> &bodies() const { return Bodies; }
   const std::vector<ID_Constraint *> &constraints() const {
@@ -114,6 +116,7 @@ private:
   double DefaultTau = 0.01;
   OdeMethod Method = OdeMethod::Adams;
   double Tolerance = 1e-9;
+  int MaxOrder = 0;
   double Now = 0.0;
   bool Started = false;
   std::unique_ptr<GenericOde> Ode;

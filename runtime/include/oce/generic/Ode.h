@@ -8,8 +8,11 @@
 //
 // Methods: Adams (the thesis's default; CVODE's Adams-Moulton with a
 // fixed-point iteration), BDF (Gear's method: CVODE's BDF with Newton and a
-// dense direct solver, for stiff problems), a fifth-order Runge-Kutta
-// (ARKODE's explicit Dormand-Prince 5(4)), and Euler only when named.
+// dense direct solver, for stiff problems), BDFKrylov (the same BDF whose
+// Newton systems are solved matrix-free by GMRES, for large stiff systems
+// where an n x n matrix is too big or too slow to factor), a fifth-order
+// Runge-Kutta (ARKODE's explicit Dormand-Prince 5(4)), and Euler only when
+// named.
 // Automatic starts with Adams and switches to BDF when the fixed-point
 // iteration shows stiffness (convergence failures forcing steps down, as
 // LSODA detects it). Dense output between steps (value(x) inside the last
@@ -38,6 +41,15 @@ enum class OdeMethod {
   BDF,         ///< variable order 1-5 backward differences (Gear; stiff)
   RungeKutta5, ///< explicit Dormand-Prince 5(4) with error control
   Euler,       ///< forward Euler (ARKODE table), fixed steps: only if named
+  /// BDF as above, but each Newton system (I - gamma J) d = r is solved by
+  /// CVODE's scaled GMRES (SPGMR, no preconditioner), with J v approximated
+  /// by a difference quotient of f: no Jacobian matrix is formed or
+  /// factored, each Krylov iteration costs one evaluation of f. For large
+  /// stiff systems (thousands of unknowns), where dense BDF spends its time
+  /// building and factoring an n x n Jacobian. Without a preconditioner
+  /// GMRES may stop short of its tolerance (LinearConvergenceFailures);
+  /// CVODE goes on with the reduced residual and its error test.
+  BDFKrylov,
 };
 
 const char *methodName(OdeMethod M);
@@ -51,8 +63,10 @@ using OdeRootFunction =
 
 struct OdeStatistics {
   long Steps = 0;
-  long RhsEvaluations = 0;
+  long RhsEvaluations = 0;      ///< every f, difference quotients included
   long JacobianEvaluations = 0; ///< BDF only
+  long LinearIterations = 0;    ///< BDFKrylov: GMRES iterations
+  long LinearConvergenceFailures = 0; ///< BDFKrylov: GMRES did not converge
   long ErrorTestFailures = 0;
   double LastStep = 0;
 };
@@ -77,6 +91,15 @@ public:
   void setTolerances(double RTol, const Eigen::VectorXd &ATol);
   /// The fixed step of Euler (default (x - x0) / 1000 of the first solve).
   void setEulerStep(double H) { EulerStep = H; }
+  /// The highest order Adams or BDF may use (0: CVODE's, 12 and 5). BDF of
+  /// order 3 to 5 is not A-stable: on undamped oscillations faster than
+  /// the step (a mass-spring lattice) it can add energy, while order 1 and
+  /// 2 only take it away; 2 is the choice there. Takes effect at the next
+  /// (re)start.
+  void setMaxOrder(int Order);
+  /// BDFKrylov: the largest Krylov subspace GMRES builds per Newton system
+  /// (0: SUNDIALS' default, 5). Takes effect at the next (re)start.
+  void setKrylovDimension(int MaxL);
   /// Root functions to locate while solving (see solve()).
   void setRootFunction(int Count, OdeRootFunction G);
 
@@ -148,6 +171,8 @@ private:
   double RTol;
   Eigen::VectorXd ATol;
   double EulerStep = 0;
+  int KrylovDimension = 0;
+  int MaxOrder = 0;
   int RootCount = 0;
   OdeRootFunction G;
   std::vector<int> Roots;
