@@ -3,7 +3,8 @@
 // Each kernel is the serial vector's operation of the same name (see
 // SUNDIALS' nvector_serial.c for the semantics) and gives the same numbers:
 // elementwise kernels on Eigen maps of the data (with SUNDIALS' special
-// cases where they round differently), sums in SUNDIALS' order.
+// cases where they round differently), sums in SUNDIALS' order but for the
+// dot product.
 //
 //===----------------------------------------------------------------------===//
 
@@ -40,14 +41,11 @@ void inv(N_Vector X, N_Vector Z) { arr(Z) = arr(X).inverse(); }
 void addConst(N_Vector X, realtype B, N_Vector Z) { arr(Z) = arr(X) + B; }
 
 // Reductions in SUNDIALS' order (one running sum from the first element):
-// the same numbers, so the same steps.
-realtype dotProd(N_Vector X, N_Vector Y) {
-  const realtype *XD = NV_DATA_S(X), *YD = NV_DATA_S(Y);
-  realtype Sum = 0.0;
-  for (sunindextype I = 0, N = length(X); I < N; ++I)
-    Sum += XD[I] * YD[I];
-  return Sum;
-}
+// the same numbers, so the same steps. The dot product is the exception:
+// only the Krylov solvers use it (GMRES's orthogonalisation, where it is
+// the largest cost of a linear iteration after f), and it is Eigen's
+// vectorised sum, exact to rounding in another order.
+realtype dotProd(N_Vector X, N_Vector Y) { return (arr(X) * arr(Y)).sum(); }
 realtype maxNorm(N_Vector X) {
   return length(X) > 0 ? arr(X).abs().maxCoeff() : 0.0;
 }
