@@ -85,3 +85,7 @@ if(benchmark_FOUND)
   target_link_libraries(oce_chain_bench PRIVATE OCE::runtime)
   target_link_libraries(oce_events_bench PRIVATE OCE::runtime benchmark::benchmark)
 endif()
+# Inverse dynamics: scene S2 (a mass-spring cube nailed at a corner), on the
+# runtime alone; figures and method in docs/dynamics.md.
+add_executable(oce_cube_bench dynamics/CubeBench.cpp)
+target_link_libraries(oce_cube_bench PRIVATE OCE::runtime)

@@ -1,0 +1,172 @@
+//===- CubeBench.cpp - Inverse dynamics of a mass-spring cube (scene S2) --===//
+//
+// Scene S2 of the inverse-dynamics issue: a flexible cube (ID_FBody) of
+// n x n x n points, edge 1 m, mass 1 kg, a Hookean spring on each of the 28
+// pairs of points of every hexahedron with k = 1000 * 3 / (n - 1) N/m (or
+// ten times that with --stiff), no damping, one top corner nailed where it
+// is, released at rest in its rest shape under gravity. Frames every 1 ms
+// for --seconds (5 s by default), one thread. Reported per run: 1 ms frames
+// per second of wall time (and of the process's CPU time, less disturbed on
+// a shared machine), the integrator's steps and derivative evaluations, the
+// largest nail deviation, the energy's range against the start in units of
+// m g L (9.81 J), and whether the run is stable: it finished, every node
+// stayed finite and the energy never rose above its start by more than 1 %
+// of m g L. The system is conservative (the nailed point does not move, so
+// the nail does no work): energy that grows was put in by the integrator.
+//
+// Run: oce_cube_bench [--method=adams|bdf|rk5|bdf-krylov] [--tol=1e-6]
+//                     [--order=q] [--stiff] [--seconds=5] [--budget=120]
+//                     [n ...]
+// (default n: 8 12; --order caps the order of Adams or BDF, 0 = CVODE's).
+// --budget stops a run after that many wall seconds and reports the rate
+// over the frames done.
+//
+//===----------------------------------------------------------------------===//
+
+#include "oce/approaches/InverseDynamics.h"
+#include "oce/mathspec/FlexibleBody.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Result {
+  double StepsPerSecond = 0, StepsPerCpuSecond = 0, Simulated = 0, Wall = 0;
+  double MaxNail = 0, MaxRise = 0, MinDrop = 0;
+  long Evaluations = 0, Steps = 0, Krylov = 0, KrylovFails = 0;
+  bool Finite = true, Finished = true;
+  std::string Failure;
+};
+
+struct OverBudget {};
+
+Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
+           bool Stiff, double Budget, int Order) {
+  const double K = (Stiff ? 10.0 : 1.0) * 1000.0 * 3.0 / (N - 1);
+  const double G = 9.81, Mass = 1.0, Edge = 1.0;
+  oce::ID_FBody Cube(Mass, oce::Vector3(0, 0, -Edge),
+                     oce::Vector3(Edge, Edge, 0), N, N, N, K);
+  oce::Field_Force Gravity(oce::Vector3(0, 0, -G));
+  Cube.add_force(Gravity);
+  oce::ID_Nail Nail(oce::Vector3(0, 0, 0));
+  oce::ID_Point Corner(oce::Vector3(0, 0, 0), Cube);
+  oce::InverseDynamics System;
+  System.setIntegrator(Method, Tolerance, Order);
+  System.add_body(Cube);
+  System.PointToNail(Nail, Corner);
+  const double E0 = System.energy();
+  const double Scale = Mass * G * Edge;
+  Result R;
+  const std::clock_t Cpu0 = std::clock();
+  auto Start = std::chrono::steady_clock::now();
+  auto Elapsed = [&Start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                         Start)
+        .count();
+  };
+  try {
+    System.simulate(0.0, Seconds, 1e-3, [&](double T) {
+      R.Simulated = T;
+      R.MaxNail =
+          std::max(R.MaxNail, magnitude(Corner.world() - Nail.position()));
+      double E = System.energy();
+      R.MaxRise = std::max(R.MaxRise, (E - E0) / Scale);
+      R.MinDrop = std::min(R.MinDrop, (E - E0) / Scale);
+      for (int I = 0; I < Cube.nodeCount(); ++I)
+        if (!Cube.nodePosition(I).eigen().allFinite())
+          R.Finite = false;
+      if (!R.Finite || Elapsed() > Budget)
+        throw OverBudget();
+    });
+  } catch (const OverBudget &) {
+    R.Finished = false;
+    R.Failure = R.Finite ? "over the wall-time budget" : "a node is not finite";
+  } catch (const oce::Error &E) {
+    R.Finished = false;
+    R.Failure = E.what();
+  }
+  R.Wall = Elapsed();
+  const double Cpu = double(std::clock() - Cpu0) / CLOCKS_PER_SEC;
+  R.StepsPerSecond = R.Simulated / 1e-3 / R.Wall;
+  R.StepsPerCpuSecond = R.Simulated / 1e-3 / Cpu;
+  oce::InverseDynamicsStatistics St = System.statistics();
+  R.Evaluations = St.Evaluations;
+  R.Steps = St.Integrator.Steps;
+  R.Krylov = St.Integrator.LinearIterations;
+  R.KrylovFails = St.Integrator.LinearConvergenceFailures;
+  return R;
+}
+
+oce::OdeMethod parseMethod(const std::string &S) {
+  if (S == "adams")
+    return oce::OdeMethod::Adams;
+  if (S == "bdf")
+    return oce::OdeMethod::BDF;
+  if (S == "rk5")
+    return oce::OdeMethod::RungeKutta5;
+  if (S == "bdf-krylov")
+    return oce::OdeMethod::BDFKrylov;
+  std::fprintf(stderr, "oce_cube_bench: unknown method '%s'\n", S.c_str());
+  std::exit(2);
+}
+
+} // namespace
+
+int main(int Argc, char **Argv) {
+  std::vector<int> Sizes;
+  double Tolerance = 1e-6, Seconds = 5.0, Budget = 120.0;
+  int Order = 0;
+  bool Stiff = false;
+  oce::OdeMethod Method = oce::OdeMethod::Adams;
+  for (int I = 1; I < Argc; ++I) {
+    std::string A = Argv[I];
+    if (A.rfind("--tol=", 0) == 0)
+      Tolerance = std::atof(A.c_str() + 6);
+    else if (A.rfind("--method=", 0) == 0)
+      Method = parseMethod(A.substr(9));
+    else if (A.rfind("--seconds=", 0) == 0)
+      Seconds = std::atof(A.c_str() + 10);
+    else if (A.rfind("--budget=", 0) == 0)
+      Budget = std::atof(A.c_str() + 9);
+    else if (A.rfind("--order=", 0) == 0)
+      Order = std::atoi(A.c_str() + 8);
+    else if (A == "--stiff")
+      Stiff = true;
+    else
+      Sizes.push_back(std::atoi(A.c_str()));
+  }
+  if (Sizes.empty())
+    Sizes = {8, 12};
+  std::printf("method %s, tolerance %g, max order %d, %s springs, %g s of "
+              "frames\n",
+              oce::methodName(Method), Tolerance, Order,
+              Stiff ? "10x stiff" : "base", Seconds);
+  std::printf("%4s %9s %9s %9s %10s %10s %11s %10s %11s %11s  %s\n", "n", "k",
+              "steps/s", "(CPU)", "simulated", "ODE steps", "evaluations",
+              "max nail", "max dE/mgL", "min dE/mgL", "stable");
+  for (int N : Sizes) {
+    const double K = (Stiff ? 10.0 : 1.0) * 1000.0 * 3.0 / (N - 1);
+    Result R = run(N, Seconds, Tolerance, Method, Stiff, Budget, Order);
+    bool Stable = R.Finished && R.Finite && R.MaxRise <= 0.01;
+    std::printf("%4d %9.2f %9.0f %9.0f %9.3fs %10ld %11ld %10.1e %11.2e "
+                "%11.2e  %s",
+                N, K, R.StepsPerSecond, R.StepsPerCpuSecond, R.Simulated,
+                R.Steps, R.Evaluations, R.MaxNail, R.MaxRise, R.MinDrop,
+                Stable ? "yes" : (R.Finished ? "no" : "did not finish"));
+    if (Method == oce::OdeMethod::BDFKrylov)
+      std::printf(" [GMRES iterations %ld, failures %ld]", R.Krylov,
+                  R.KrylovFails);
+    if (!R.Failure.empty())
+      std::printf(" (%s)", R.Failure.c_str());
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  return 0;
+}
