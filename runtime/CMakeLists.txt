@@ -10,6 +10,7 @@ add_library(oce_runtime
   src/core/StateArchive.cpp
   src/generic/Dae.cpp
   src/generic/LinearSystem.cpp
+  src/generic/NVectorKernels.cpp
   src/generic/Ode.cpp
   src/generic/Optimize.cpp
   src/generic/Roots.cpp
@@ -47,6 +48,7 @@ target_link_libraries(oce_runtime PUBLIC
   SUNDIALS::generic_shared SUNDIALS::cvode_shared SUNDIALS::arkode_shared
   SUNDIALS::kinsol_shared SUNDIALS::ida_shared
   SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  SUNDIALS::sunlinsolspgmr_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
   NLopt::nlopt Boost::headers LAPACK::LAPACK)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
+#include <utility>
 
 namespace oce {
 
@@ -42,8 +45,24 @@ ID_FlexibleBody::ID_FlexibleBody(double M, PositionFunction Position, int U,
         for (int A = 0; A < 8; ++A)
           for (int B = A + 1; B < 8; ++B)
             Springs.push_back({Corner[A], Corner[B], K,
-                               magnitude(X[Corner[B]] - X[Corner[A]])});
+                               magnitude(X[Corner[B]] - X[Corner[A]]), C});
       }
+  // Springs on the same pair act as one: join them, in the order of their
+  // first points (neighbouring memory for neighbouring springs).
+  std::map<std::pair<int, int>, std::size_t> Index;
+  for (const F_Spring &S : Springs) {
+    auto Key = std::minmax(S.A, S.B);
+    auto [It, New] = Index.emplace(Key, Joined.size());
+    if (New)
+      Joined.push_back({Key.first, Key.second, 0.0,
+                        magnitude(X[Key.second] - X[Key.first]), 0.0});
+    Joined[It->second].K += S.K;
+    Joined[It->second].Damping += S.Damping;
+  }
+  std::sort(Joined.begin(), Joined.end(),
+            [](const F_Spring &L, const F_Spring &R) {
+              return std::tie(L.A, L.B) < std::tie(R.A, R.B);
+            });
 }
 
 void ID_FlexibleBody::writeState(double *Y) const {
@@ -67,17 +86,30 @@ void ID_FlexibleBody::computeExternalForces(double T) {
     Field += NodeMass * G->acceleration();
   std::fill(F.begin(), F.end(), Field);
   const double InvM = 1.0 / NodeMass;
-  for (const F_Spring &S : Springs) {
-    Eigen::Vector3d D = X[S.B].eigen() - X[S.A].eigen();
-    double Len = D.norm();
-    if (Len == 0)
+  for (const F_Spring &S : Joined) {
+    const Eigen::Vector3d &XA = X[S.A].eigen(), &XB = X[S.B].eigen();
+    const double DX = XB.x() - XA.x(), DY = XB.y() - XA.y(),
+                 DZ = XB.z() - XA.z();
+    const double Len2 = DX * DX + DY * DY + DZ * DZ;
+    if (Len2 == 0)
       continue; // coincident points: no direction to pull in
-    Eigen::Vector3d U = D / Len;
-    double Tension = S.K * (Len - S.RestLength);
-    if (Damping > 0)
-      Tension += Damping * U.dot((P[S.B].eigen() - P[S.A].eigen()) * InvM);
-    F[S.A].eigen() += Tension * U;
-    F[S.B].eigen() -= Tension * U;
+    const double InvLen = 1.0 / std::sqrt(Len2);
+    double Tension = S.K * (Len2 * InvLen - S.RestLength);
+    if (S.Damping > 0) {
+      const Eigen::Vector3d &PA = P[S.A].eigen(), &PB = P[S.B].eigen();
+      Tension += S.Damping * InvM * InvLen *
+                 (DX * (PB.x() - PA.x()) + DY * (PB.y() - PA.y()) +
+                  DZ * (PB.z() - PA.z()));
+    }
+    // Tension along the unit vector D / |D|.
+    const double T = Tension * InvLen;
+    Eigen::Vector3d &FA = F[S.A].eigen(), &FB = F[S.B].eigen();
+    FA.x() += T * DX;
+    FA.y() += T * DY;
+    FA.z() += T * DZ;
+    FB.x() -= T * DX;
+    FB.y() -= T * DY;
+    FB.z() -= T * DZ;
   }
   for (const Point_force *PF : PointForces)
     applyForce(PF->point(), PF->at(T));
@@ -166,7 +198,7 @@ double ID_FlexibleBody::potentialEnergy() const {
   for (const Field_Force *G : Fields)
     for (const Vector3 &Xn : X)
       U -= NodeMass * dot(G->acceleration(), Xn);
-  for (const F_Spring &S : Springs) {
+  for (const F_Spring &S : Joined) {
     double Stretch = magnitude(X[S.B] - X[S.A]) - S.RestLength;
     U += 0.5 * S.K * Stretch * Stretch;
   }
