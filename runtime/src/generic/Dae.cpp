@@ -9,6 +9,8 @@
 
 #include "oce/generic/Dae.h"
 
+#include "NVectorView.h"
+
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
 #include <nvector/nvector_serial.h>
@@ -77,10 +79,7 @@ struct GenericDae::Impl {
 
 namespace {
 
-Eigen::Map<Eigen::VectorXd> view(N_Vector V) {
-  return Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(V),
-                                     N_VGetLength_Serial(V));
-}
+using detail::view;
 
 /// Runs a user callback inside IDA: an exception is kept for rethrowing and
 /// turned into an unrecoverable failure (it must not unwind through C).

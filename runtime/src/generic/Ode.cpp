@@ -10,6 +10,7 @@
 #include "oce/generic/Ode.h"
 
 #include "NVectorKernels.h"
+#include "NVectorView.h"
 
 #include <arkode/arkode_butcher.h>
 #include <arkode/arkode_erkstep.h>
@@ -92,10 +93,7 @@ struct GenericOde::Impl {
 
 namespace {
 
-Eigen::Map<Eigen::VectorXd> view(N_Vector V) {
-  return Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(V),
-                                     N_VGetLength_Serial(V));
-}
+using detail::view;
 
 int rhs(realtype X, N_Vector Y, N_Vector YDot, void *Data) {
   auto *P = static_cast<GenericOde::Impl *>(Data);

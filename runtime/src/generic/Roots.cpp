@@ -8,6 +8,8 @@
 
 #include "oce/generic/Roots.h"
 
+#include "NVectorView.h"
+
 #include <boost/math/tools/toms748_solve.hpp>
 
 #include <Eigen/LU>
@@ -300,10 +302,7 @@ struct KinsolRun {
   }
 };
 
-Eigen::Map<Eigen::VectorXd> view(N_Vector V) {
-  return Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(V),
-                                     N_VGetLength_Serial(V));
-}
+using detail::view;
 
 /// Runs a user callback inside KINSOL: an exception is kept for rethrowing
 /// and turned into an unrecoverable failure (it must not unwind through C).
