@@ -11,6 +11,7 @@
 #include "oce/approaches/InverseDynamics.h"
 #include "oce/core/Dimension.h"
 #include "oce/core/Error.h"
+#include "oce/core/FrameTimes.h"
 #include "oce/core/Object.h"
 #include "oce/core/StateArchive.h"
 #include "oce/generic/Annealing.h"

@@ -9,6 +9,8 @@
 
 #include "oce/approaches/InverseDynamics.h"
 
+#include "oce/core/FrameTimes.h"
+
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseQR>
@@ -308,9 +310,9 @@ void InverseDynamics::simulate(double T0, double T1, double Dt,
       Ode->setMaxOrder(MaxOrder);
     Now = T0;
   }
-  const long Frames = static_cast<long>(std::ceil((T1 - T0) / Dt - 1e-9));
-  for (long K = 0; K <= Frames; ++K) {
-    double T = K >= Frames ? T1 : T0 + static_cast<double>(K) * Dt;
+  const FrameTimes Frames(T0, T1, Dt);
+  for (long K = 0; K <= Frames.last(); ++K) {
+    double T = Frames[K];
     if (T > Now)
       Ode->solveTo(T, S->State);
     Now = T;

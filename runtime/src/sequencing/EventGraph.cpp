@@ -12,6 +12,8 @@
 
 #include "oce/sequencing/EventGraph.h"
 
+#include "oce/core/FrameTimes.h"
+
 #include <boost/math/tools/toms748_solve.hpp>
 
 #include <algorithm>
@@ -722,11 +724,7 @@ void EventGraph::simulate(double T0, double T1, double Dt,
     throw EventError("event graph '" + name() +
                      "': the frame step must be positive");
   begin(T0);
-  // Frames at T0 + k Dt, the last at T1.
-  const long Frames = static_cast<long>(std::ceil((T1 - T0) / Dt - 1e-9));
-  auto FrameTime = [&](long K) {
-    return K >= Frames ? T1 : T0 + static_cast<double>(K) * Dt;
-  };
+  const FrameTimes Times(T0, T1, Dt);
   if (Frame)
     Frame(T0);
   long K = 1;
@@ -734,8 +732,8 @@ void EventGraph::simulate(double T0, double T1, double Dt,
     double TEnd = step(T1);
     bool Static = Run->Jumped;
     bool Moved = false;
-    for (; K <= Frames && FrameTime(K) <= TEnd; ++K) {
-      double F = FrameTime(K);
+    for (; K <= Times.last() && Times[K] <= TEnd; ++K) {
+      double F = Times[K];
       if (!Static && F < TEnd) {
         setState(F);
         Moved = true;

@@ -2,6 +2,8 @@
 
 #include "oce/sequencing/Subsystems.h"
 
+#include "oce/core/FrameTimes.h"
+
 #include <cmath>
 #include <limits>
 
@@ -39,10 +41,7 @@ void Subsystems::simulate(double T0, double T1, double Dt,
   Truncations = 0;
   for (EventGraph *G : Graphs)
     G->begin(T0);
-  const long Frames = static_cast<long>(std::ceil((T1 - T0) / Dt - 1e-9));
-  auto FrameTime = [&](long K) {
-    return K >= Frames ? T1 : T0 + static_cast<double>(K) * Dt;
-  };
+  const FrameTimes Times(T0, T1, Dt);
   if (Frame)
     Frame(T0);
   long K = 1;
@@ -62,8 +61,8 @@ void Subsystems::simulate(double T0, double T1, double Dt,
       }
     double Upto = std::min(Min, T1);
     std::vector<bool> Moved(Graphs.size(), false);
-    for (; K <= Frames && FrameTime(K) <= Upto; ++K) {
-      double F = FrameTime(K);
+    for (; K <= Times.last() && Times[K] <= Upto; ++K) {
+      double F = Times[K];
       for (std::size_t I = 0; I < Graphs.size(); ++I) {
         EventGraph &G = *Graphs[I];
         if (!G.stopped() && F < G.time()) {
