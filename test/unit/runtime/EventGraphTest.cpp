@@ -2,6 +2,8 @@
 
 #include "oce/sequencing/EventGraph.h"
 
+#include "FallingBall.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,25 +16,12 @@ using oce::Condition;
 using oce::EventGraph;
 using oce::EventUnit;
 
-constexpr double Gravity = 9.81;
+using oce::testing::freeFall;
+using oce::testing::Gravity;
 
 struct Ball {
   double Y = 10.0, V = 0.0;
 };
-
-oce::OdeModel freeFall(Ball &B) {
-  oce::OdeModel M;
-  M.Size = 2;
-  M.Get = [&B](Eigen::VectorXd &Y) { Y << B.Y, B.V; };
-  M.Set = [&B](const Eigen::VectorXd &Y) {
-    B.Y = Y[0];
-    B.V = Y[1];
-  };
-  M.F = [](double, const Eigen::VectorXd &Y, Eigen::VectorXd &D) {
-    D << Y[1], -Gravity;
-  };
-  return M;
-}
 
 /// The thesis's fig. 6.3: fall, a zero-time momentum transfer, fall again.
 struct Bouncing {

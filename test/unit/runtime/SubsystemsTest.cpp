@@ -2,6 +2,8 @@
 
 #include "oce/sequencing/Subsystems.h"
 
+#include "FallingBall.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,17 +23,8 @@ struct Ball {
 
 /// The bouncing ball (fig. 6.3); its bounce raises Ball::Hit.
 void buildBall(EventGraph &G, Ball &B) {
-  oce::OdeModel M;
-  M.Size = 2;
-  M.Get = [&B](Eigen::VectorXd &Y) { Y << B.Y, B.V; };
-  M.Set = [&B](const Eigen::VectorXd &Y) {
-    B.Y = Y[0];
-    B.V = Y[1];
-  };
-  M.F = [](double, const Eigen::VectorXd &Y, Eigen::VectorXd &D) {
-    D << Y[1], -9.81;
-  };
-  EventUnit &Fall = G.addUnit(std::make_unique<oce::OdeBehavior>("fall", M));
+  EventUnit &Fall = G.addUnit(
+      std::make_unique<oce::OdeBehavior>("fall", oce::testing::freeFall(B)));
   EventUnit &Bounce = G.addUnit(std::make_unique<oce::InstantBehavior>(
       "bounce", [&B](const oce::Clock &) {
         B.V = -0.9 * B.V;
