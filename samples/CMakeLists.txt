@@ -5,6 +5,7 @@ add_subdirectory(three_inclines)
 add_subdirectory(robot_workcell)
 add_subdirectory(rube_goldberg)
 add_subdirectory(rocket)
+add_subdirectory(rigid_assembly)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.
