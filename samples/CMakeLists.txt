@@ -7,6 +7,7 @@ add_subdirectory(rube_goldberg)
 add_subdirectory(rocket)
 add_subdirectory(rigid_assembly)
 add_subdirectory(flexible_cubes)
+add_subdirectory(pendulum_flexible)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.
