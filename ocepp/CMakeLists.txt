@@ -12,9 +12,10 @@ add_library(ocepp_lib STATIC
   lib/Prepass/EventGraphCheck.cpp
   lib/Prepass/EventGraphLowering.cpp
   lib/Prepass/Prepass.cpp
-  lib/Prepass/Scopes.cpp
   lib/Prepass/Rewriter.cpp
   lib/Prepass/Scanner.cpp
+  lib/Prepass/Scopes.cpp
+  lib/Prepass/SignificantTokens.cpp
   lib/Prepass/SourceMap.cpp
   lib/Prepass/Utf8.cpp
   lib/Frontend/ClangParser.cpp

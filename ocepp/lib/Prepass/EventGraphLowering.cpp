@@ -13,6 +13,7 @@
 #include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Basic/SourceFile.h"
 #include "ocepp/Prepass/Scopes.h"
+#include "ocepp/Prepass/SignificantTokens.h"
 
 #include "llvm/ADT/StringSwitch.h"
 
@@ -75,28 +76,6 @@ bool isEventGraphMember(llvm::StringRef W) {
       .Default(false);
 }
 
-/// \p S as the body of a C string literal.
-std::string cString(llvm::StringRef S) {
-  std::string Out;
-  for (char C : S) {
-    unsigned char U = static_cast<unsigned char>(C);
-    if (C == '\\' || C == '"') {
-      Out.push_back('\\');
-      Out.push_back(C);
-    } else if (C == '\n') {
-      Out += "\\n";
-    } else if (U < 0x20 || U == 0x7f) {
-      const char Oct[] = {'\\', static_cast<char>('0' + (U >> 6)),
-                          static_cast<char>('0' + ((U >> 3) & 7)),
-                          static_cast<char>('0' + (U & 7)), 0};
-      Out += Oct;
-    } else {
-      Out.push_back(C);
-    }
-  }
-  return Out;
-}
-
 /// A part of a guard, over the significant tokens [B, E).
 struct GuardNode {
   enum Kind { Or, And, Not, Paren, Compare, Flag } K = Flag;
@@ -120,19 +99,16 @@ struct Parameter {
   bool HasDefault = false;
 };
 
-class Lowerer {
+class Lowerer : SignificantTokens {
 public:
   Lowerer(const SourceFile &File, llvm::ArrayRef<Token> Tokens, Rewriter &Edits,
           DiagnosticSink &Diags, std::vector<EventGraphDecl> &Graphs,
           std::vector<GuardComparison> &Comparisons)
-      : File(File), Text(File.text()), Tokens(Tokens), Edits(Edits),
-        Diags(Diags), Graphs(Graphs), Comparisons(Comparisons) {}
+      : SignificantTokens(File, Tokens), Edits(Edits), Diags(Diags),
+        Graphs(Graphs), Comparisons(Comparisons) {}
 
   void run() {
-    for (unsigned I = 0; I < Tokens.size(); ++I)
-      if (!isTrivia(Tokens[I]))
-        Sig.push_back(I);
-    if (declaresTheWord())
+    if (declaresWord("eventgraph"))
       return;
     bool Lowered = false;
     for (unsigned P = 0; P < Sig.size(); ++P) {
@@ -144,104 +120,12 @@ public:
         P = Last;
       }
     }
-    if (Lowered && !includesTheHeader())
+    if (Lowered && !includesHeader(EventGraphHeader))
       Edits.insert(File.hasByteOrderMark() ? 3 : 0,
                    std::string("#include <") + EventGraphHeader + ">\n");
   }
 
 private:
-  //===--- Tokens, by position among the significant ones ----------------===//
-
-  const Token &tok(unsigned P) const { return Tokens[Sig[P]]; }
-  llvm::StringRef spell(unsigned P) const {
-    return P < Sig.size() ? tok(P).spelling(Text) : llvm::StringRef();
-  }
-  bool isWord(unsigned P) const {
-    return P < Sig.size() && tok(P).Kind == TokenKind::Identifier;
-  }
-  bool word(unsigned P, llvm::StringRef W) const {
-    return isWord(P) && spell(P) == W;
-  }
-  bool punct(unsigned P, char C) const {
-    return P < Sig.size() && tok(P).isPunct(Text, C);
-  }
-  /// The tokens at P and P + 1 touch ("->", "&&", "<=").
-  bool joined(unsigned P) const {
-    return P + 1 < Sig.size() && tok(P).End == tok(P + 1).Begin;
-  }
-  bool punct2(unsigned P, char A, char B) const {
-    return punct(P, A) && joined(P) && punct(P + 1, B);
-  }
-  bool arrow(unsigned P) const { return punct2(P, '-', '>'); }
-  /// An '=' on its own (not part of ==, <=, +=, ...).
-  bool isAssign(unsigned P) const {
-    if (!punct(P, '='))
-      return false;
-    if (joined(P) && punct(P + 1, '='))
-      return false;
-    if (P > 0 && joined(P - 1) && tok(P - 1).Kind == TokenKind::Punctuator &&
-        llvm::StringRef("=<>!+-*/%&|^").contains(Text[tok(P - 1).Begin]))
-      return false;
-    return true;
-  }
-  unsigned begin(unsigned P) const {
-    return P < Sig.size() ? tok(P).Begin : File.size();
-  }
-  unsigned end(unsigned P) const { return tok(P).End; }
-  bool isOpener(unsigned P) const {
-    return punct(P, '(') || punct(P, '[') || punct(P, '{');
-  }
-
-  struct Closing {
-    unsigned At;     ///< the matching closer, a mismatched one, or Limit
-    unsigned Opener; ///< on a mismatch: the opener left open
-    bool Ok;
-  };
-  /// The bracket that closes the opener at \p P, before \p Limit.
-  Closing close(unsigned P, unsigned Limit) const {
-    std::vector<unsigned> Stack{P};
-    for (unsigned Q = P + 1; Q < Limit; ++Q) {
-      if (tok(Q).Kind != TokenKind::Punctuator)
-        continue;
-      char C = Text[tok(Q).Begin];
-      if (C == '(' || C == '[' || C == '{') {
-        Stack.push_back(Q);
-        continue;
-      }
-      if (C != ')' && C != ']' && C != '}')
-        continue;
-      char Want = C == ')' ? '(' : C == ']' ? '[' : '{';
-      if (Text[tok(Stack.back()).Begin] != Want)
-        return {Q, Stack.back(), false};
-      Stack.pop_back();
-      if (Stack.empty())
-        return {Q, P, true};
-    }
-    return {Limit, Stack.back(), false};
-  }
-  /// The position after \p P's bracket group if it opens one, else P + 1.
-  unsigned skip(unsigned P, unsigned Limit) const {
-    if (!isOpener(P))
-      return P + 1;
-    Closing C = close(P, Limit);
-    return C.Ok ? C.At + 1 : Limit;
-  }
-
-  /// The text of [B, E) as written, comments dropped and blanks as one
-  /// space.
-  std::string normalized(unsigned B, unsigned E) const {
-    std::string S;
-    for (unsigned P = B; P < E; ++P) {
-      if (P > B && tok(P - 1).End != tok(P).Begin)
-        S += ' ';
-      S += spell(P).str();
-    }
-    for (char &C : S)
-      if (C == '\n' || C == '\r' || C == '\t')
-        C = ' ';
-    return S;
-  }
-
   void report(DiagID ID, unsigned Offset, llvm::ArrayRef<std::string> Args) {
     Diags.report(ID, &File, Offset, Args);
   }
@@ -254,85 +138,6 @@ private:
   }
   void insert(unsigned At, std::string With) {
     replace(At, 0, std::move(With));
-  }
-
-  //===--- Where the construct is --------------------------------------===//
-
-  /// A file that declares `eventgraph` (a type, an alias, a macro, a
-  /// namespace) uses the word as C++: the construct is off in it.
-  bool declaresTheWord() const {
-    for (unsigned I = 0; I < Tokens.size(); ++I) {
-      const Token &T = Tokens[I];
-      if (T.Kind != TokenKind::Identifier || T.spelling(Text) != "eventgraph")
-        continue;
-      if (T.InDirective) {
-        for (unsigned K = I; K-- > 0;) {
-          if (Tokens[K].isComment())
-            continue;
-          llvm::StringRef W = Tokens[K].spelling(Text);
-          if (Tokens[K].InDirective && (W == "define" || W == "undef"))
-            return true;
-          break;
-        }
-        continue;
-      }
-    }
-    for (unsigned P = 0; P < Sig.size(); ++P) {
-      if (!word(P, "eventgraph"))
-        continue;
-      llvm::StringRef Before = P > 0 ? spell(P - 1) : "";
-      if (P > 0 && isWord(P - 1) &&
-          (Before == "class" || Before == "struct" || Before == "union" ||
-           Before == "enum" || Before == "namespace" || Before == "typename"))
-        return true;
-      if (Before == "using" && isAssign(P + 1))
-        return true;
-      if (punct(P + 1, ';') || punct(P + 1, ',')) {
-        for (unsigned Q = P; Q-- > 0;) {
-          if (punct(Q, ';') || punct(Q, '{') || punct(Q, '}'))
-            break;
-          if (word(Q, "typedef"))
-            return true;
-        }
-      }
-    }
-    return false;
-  }
-
-  /// True when the file includes the runtime's event graphs itself.
-  bool includesTheHeader() const {
-    for (unsigned I = 0; I < Tokens.size(); ++I) {
-      const Token &T = Tokens[I];
-      if (!T.InDirective || T.Kind != TokenKind::Identifier ||
-          T.spelling(Text) != "include")
-        continue;
-      llvm::StringRef Rest = Text.substr(T.End);
-      Rest = Rest.take_until([](char C) { return C == '\n'; });
-      if (Rest.contains(EventGraphHeader) || Rest.contains("oce/oce.h"))
-        return true;
-    }
-    return false;
-  }
-
-  /// A ':' that is not half of '::'.
-  bool isSingleColon(unsigned P) const {
-    return punct(P, ':') && !(joined(P) && punct(P + 1, ':')) &&
-           !(P > 0 && joined(P - 1) && punct(P - 1, ':'));
-  }
-
-  /// Nothing before \p P in its scope, or a ';', '{', '}' or an access
-  /// specifier's ':'.
-  bool startsDeclaration(unsigned P) const {
-    if (P == 0)
-      return true;
-    unsigned B = P - 1;
-    if (punct(B, ';') || punct(B, '{') || punct(B, '}'))
-      return true;
-    if (isSingleColon(B) && B > 0) {
-      llvm::StringRef W = spell(B - 1);
-      return W == "public" || W == "protected" || W == "private";
-    }
-    return false;
   }
 
   //===--- The graph ---------------------------------------------------===//
@@ -584,23 +389,6 @@ private:
   }
 
   /// The arguments of a bracket group (Open, Close), split at its commas.
-  std::vector<std::pair<unsigned, unsigned>> arguments(unsigned Open,
-                                                       unsigned Close) const {
-    std::vector<std::pair<unsigned, unsigned>> Args;
-    unsigned Start = Open + 1;
-    for (unsigned Q = Open + 1; Q < Close;) {
-      if (punct(Q, ',')) {
-        Args.push_back({Start, Q});
-        Start = ++Q;
-        continue;
-      }
-      Q = skip(Q, Close);
-    }
-    if (Start < Close || !Args.empty())
-      Args.push_back({Start, Close});
-    return Args;
-  }
-
   unsigned readBehavior(EventGraphDecl &G, unsigned Q, unsigned End) {
     unsigned NameP = Q + 1;
     if (NameP >= End || !isWord(NameP)) {
@@ -1260,14 +1048,10 @@ private:
     }
   }
 
-  const SourceFile &File;
-  llvm::StringRef Text;
-  llvm::ArrayRef<Token> Tokens;
   Rewriter &Edits;
   DiagnosticSink &Diags;
   std::vector<EventGraphDecl> &Graphs;
   std::vector<GuardComparison> &Comparisons;
-  std::vector<unsigned> Sig; ///< the significant tokens' indices
   bool EditFailed = false;
 };
 

@@ -1,0 +1,102 @@
+//===- SignificantTokens.h - Tokens as a construct's lowering reads them -===//
+//
+// The extension constructs (eventgraph, constraint, constraints) are read
+// from the significant tokens: comments and directives left out. This is
+// the view both lowerings share: positions among those tokens, the words
+// and punctuation at them, bracket matching, and where a declaration may
+// start.
+//
+//===----------------------------------------------------------------------===//
+#ifndef OCEPP_PREPASS_SIGNIFICANTTOKENS_H
+#define OCEPP_PREPASS_SIGNIFICANTTOKENS_H
+
+#include "ocepp/Prepass/Token.h"
+
+#include "llvm/ADT/ArrayRef.h"
+#include "llvm/ADT/StringRef.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ocepp {
+
+class SourceFile;
+
+/// \p S as the body of a C string literal.
+std::string cString(llvm::StringRef S);
+
+class SignificantTokens {
+public:
+  SignificantTokens(const SourceFile &File, llvm::ArrayRef<Token> Tokens);
+
+  unsigned size() const { return static_cast<unsigned>(Sig.size()); }
+  const Token &tok(unsigned P) const { return Tokens[Sig[P]]; }
+  llvm::StringRef spell(unsigned P) const {
+    return P < Sig.size() ? tok(P).spelling(Text) : llvm::StringRef();
+  }
+  bool isWord(unsigned P) const {
+    return P < Sig.size() && tok(P).Kind == TokenKind::Identifier;
+  }
+  bool word(unsigned P, llvm::StringRef W) const {
+    return isWord(P) && spell(P) == W;
+  }
+  bool punct(unsigned P, char C) const {
+    return P < Sig.size() && tok(P).isPunct(Text, C);
+  }
+  /// The tokens at P and P + 1 touch ("->", "&&", "<=").
+  bool joined(unsigned P) const {
+    return P + 1 < Sig.size() && tok(P).End == tok(P + 1).Begin;
+  }
+  bool punct2(unsigned P, char A, char B) const {
+    return punct(P, A) && joined(P) && punct(P + 1, B);
+  }
+  bool arrow(unsigned P) const { return punct2(P, '-', '>'); }
+  /// An '=' on its own (not part of ==, <=, +=, ...).
+  bool isAssign(unsigned P) const;
+  /// A ':' that is not half of '::'.
+  bool isSingleColon(unsigned P) const;
+  unsigned begin(unsigned P) const;
+  unsigned end(unsigned P) const { return tok(P).End; }
+  bool isOpener(unsigned P) const {
+    return punct(P, '(') || punct(P, '[') || punct(P, '{');
+  }
+  bool isCloser(unsigned P) const {
+    return punct(P, ')') || punct(P, ']') || punct(P, '}');
+  }
+
+  struct Closing {
+    unsigned At;     ///< the matching closer, a mismatched one, or Limit
+    unsigned Opener; ///< on a mismatch: the opener left open
+    bool Ok;
+  };
+  /// The bracket that closes the opener at \p P, before \p Limit.
+  Closing close(unsigned P, unsigned Limit) const;
+  /// The position after \p P's bracket group if it opens one, else P + 1.
+  unsigned skip(unsigned P, unsigned Limit) const;
+  /// The arguments of a bracket group (Open, Close), split at its commas.
+  std::vector<std::pair<unsigned, unsigned>> arguments(unsigned Open,
+                                                       unsigned Close) const;
+  /// The text of [B, E) as written, comments dropped and blanks as one
+  /// space.
+  std::string normalized(unsigned B, unsigned E) const;
+
+  /// Nothing before \p P in its scope, or a ';', '{', '}' or an access
+  /// specifier's ':'.
+  bool startsDeclaration(unsigned P) const;
+  /// A file that declares \p W (a type, an alias, a macro, a namespace)
+  /// uses the word as C++: the construct it would start is off in it.
+  bool declaresWord(llvm::StringRef W) const;
+  /// True when an #include names \p Header or the runtime's oce/oce.h.
+  bool includesHeader(llvm::StringRef Header) const;
+
+protected:
+  const SourceFile &File;
+  llvm::StringRef Text;
+  llvm::ArrayRef<Token> Tokens;
+  std::vector<unsigned> Sig; ///< the significant tokens' indices
+};
+
+} // namespace ocepp
+
+#endif // OCEPP_PREPASS_SIGNIFICANTTOKENS_H
