@@ -8,6 +8,7 @@ add_library(ocepp_lib STATIC
   lib/Basic/Diagnostics.cpp
   lib/Basic/SourceFile.cpp
   lib/Dimension/Dimension.cpp
+  lib/Prepass/ConstraintLowering.cpp
   lib/Prepass/DimensionLowering.cpp
   lib/Prepass/EventGraphCheck.cpp
   lib/Prepass/EventGraphLowering.cpp

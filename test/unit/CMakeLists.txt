@@ -57,3 +57,9 @@ gtest_discover_tests(oce_stdlib_tests TEST_PREFIX "stdlib.")
 oce_add_executable(oce_eventgraph_tests eventgraph/BouncingBallTest.oce)
 target_link_libraries(oce_eventgraph_tests PRIVATE OCE::stdlib GTest::gtest_main)
 gtest_discover_tests(oce_eventgraph_tests TEST_PREFIX "eventgraph.")
+
+# Constraint declarations and constraints blocks, built through ocepp, run
+# against the critically damped law and the runtime API.
+oce_add_executable(oce_constraint_tests constraints/ConstraintSyntaxTest.oce)
+target_link_libraries(oce_constraint_tests PRIVATE OCE::stdlib GTest::gtest_main)
+gtest_discover_tests(oce_constraint_tests TEST_PREFIX "constraints.")

@@ -3,6 +3,7 @@
 #include "ocepp/Prepass/Prepass.h"
 #include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Basic/SourceFile.h"
+#include "ocepp/Prepass/ConstraintLowering.h"
 #include "ocepp/Prepass/DimensionLowering.h"
 #include "ocepp/Prepass/EventGraphLowering.h"
 #include "ocepp/Prepass/Scanner.h"
@@ -22,6 +23,7 @@ std::vector<std::unique_ptr<Lowering>> createDefaultLowerings() {
   L.push_back(std::make_unique<ByteOrderMarkLowering>());
   L.push_back(std::make_unique<DimensionLowering>());
   L.push_back(std::make_unique<EventGraphLowering>());
+  L.push_back(std::make_unique<ConstraintLowering>());
   return L;
 }
 

@@ -8,6 +8,7 @@
 #define OCE_OCE_H
 
 #include "oce/Version.h"
+#include "oce/approaches/ConstraintStatements.h"
 #include "oce/approaches/InverseDynamics.h"
 #include "oce/core/Dimension.h"
 #include "oce/core/Error.h"
@@ -22,8 +23,10 @@
 #include "oce/generic/Roots.h"
 #include "oce/mathspec/Body.h"
 #include "oce/mathspec/Constraint.h"
+#include "oce/mathspec/DeviationValue.h"
 #include "oce/mathspec/FlexibleBody.h"
 #include "oce/mathspec/RigidBody.h"
+#include "oce/mathspec/UserConstraint.h"
 #include "oce/numerical/Lapack.h"
 #include "oce/numerical/Libraries.h"
 #include "oce/sequencing/Behavior.h"

@@ -102,6 +102,32 @@ private:
   const GenericPath *Path;
 };
 
+/// The terms of constraint \p C whose deviation is \p Deviation(z), z =
+/// (p_1, ..., p_k, t): D and its Jacobian by AD (Jets), the curvature term
+/// by one hyper-dual evaluation.
+template <typename F>
+void evaluateDeviation(const F &Deviation, const ID_Constraint &C, double T,
+                       const Eigen::VectorXd &Pos, const Eigen::VectorXd &Vel,
+                       ConstraintTerms &Out) {
+  const Eigen::Index N = Pos.size();
+  Eigen::VectorXd Z(N + 1);
+  Z << Pos, T;
+  Eigen::MatrixXd JZ;
+  jacobian(Deviation, Z, Out.D, JZ);
+  if (Out.D.size() != C.rows())
+    throw Error("constraint '" + C.name() + "': the deviation has " +
+                std::to_string(Out.D.size()) + " values, declared " +
+                std::to_string(C.rows()));
+  Out.J = JZ.leftCols(N);
+  Out.DDot = Out.J * Vel + JZ.col(N);
+  // z' = (v, 1), z'' = 0: the curvature term is z'^T D_zz z', the second
+  // derivative of D along the straight line z + s z'.
+  Eigen::VectorXd ZDot(N + 1), Value, First;
+  ZDot << Vel, 1.0;
+  curveDerivatives(Deviation, Z, ZDot, Eigen::VectorXd::Zero(N + 1), Value,
+                   First, Out.Curvature);
+}
+
 /// A constraint from a deviation function F(z) of z = (p_1, ..., p_k, t)
 /// (3k + 1 values) returning `Rows` values, written for any scalar type:
 ///
@@ -121,23 +147,7 @@ public:
   void evaluate(double T, const Eigen::VectorXd &Pos,
                 const Eigen::VectorXd &Vel,
                 ConstraintTerms &Out) const override {
-    const Eigen::Index N = Pos.size();
-    Eigen::VectorXd Z(N + 1);
-    Z << Pos, T;
-    Eigen::MatrixXd JZ;
-    jacobian(Deviation, Z, Out.D, JZ);
-    if (Out.D.size() != rows())
-      throw Error("constraint '" + name() + "': the deviation has " +
-                  std::to_string(Out.D.size()) + " values, declared " +
-                  std::to_string(rows()));
-    Out.J = JZ.leftCols(N);
-    Out.DDot = Out.J * Vel + JZ.col(N);
-    // z' = (v, 1), z'' = 0: the curvature term is z'^T D_zz z', the second
-    // derivative of D along the straight line z + s z'.
-    Eigen::VectorXd ZDot(N + 1), Value, First;
-    ZDot << Vel, 1.0;
-    curveDerivatives(Deviation, Z, ZDot, Eigen::VectorXd::Zero(N + 1), Value,
-                     First, Out.Curvature);
+    evaluateDeviation(Deviation, *this, T, Pos, Vel, Out);
   }
 
 private:
