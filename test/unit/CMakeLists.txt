@@ -43,6 +43,7 @@ add_executable(ocepp_unit_tests
   ocepp/OptionsTest.cpp
   ocepp/VerifierTest.cpp
   ocepp/DimensionTest.cpp
+  ocepp/ConstraintTest.cpp
   ocepp/EventGraphTest.cpp)
 target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
 gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")

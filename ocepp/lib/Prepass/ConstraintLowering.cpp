@@ -123,9 +123,10 @@ private:
     unsigned RP = PC.At, LB = RP + 1;
     if (!punct(LB, '{'))
       return P; // 'constraint make(int);': a declaration of C++
-    // A body of C++ statements is a function returning a type 'constraint'.
-    bool Clause =
-        (isWord(LB + 1) && isSingleColon(LB + 2)) || punct(LB + 1, '}');
+    // A body of C++ statements is a function returning a type
+    // 'constraint'; a body left open is reported as the construct's.
+    bool Clause = (isWord(LB + 1) && isSingleColon(LB + 2)) ||
+                  punct(LB + 1, '}') || !close(LB, size()).Ok;
     if (!Clause)
       return P;
     std::string Name = spell(NameP).str();

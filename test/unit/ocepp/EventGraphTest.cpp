@@ -1,10 +1,6 @@
 //===- EventGraphTest.cpp - The eventgraph construct in the pre-pass ------===//
 
-#include "ocepp/Basic/Diagnostics.h"
-#include "ocepp/Basic/SourceFile.h"
-#include "ocepp/Prepass/Prepass.h"
-
-#include "llvm/Support/raw_ostream.h"
+#include "PrepassHarness.h"
 
 #include <gtest/gtest.h>
 
@@ -17,22 +13,8 @@ using namespace ocepp;
 
 namespace {
 
-struct Read {
-  PrepassResult Result;
-  unsigned Errors = 0, Warnings = 0;
-  std::string Messages;
-};
-
-Read prepass(const std::string &Text) {
-  Read R;
-  SourceFile File("test.oce", Text);
-  llvm::raw_string_ostream OS(R.Messages);
-  DiagnosticSink Diags(OS);
-  R.Result = runPrepass(File, Diags, createDefaultLowerings());
-  R.Errors = Diags.errorCount();
-  R.Warnings = Diags.warningCount();
-  return R;
-}
+using ocepp::testing::prepass;
+using ocepp::testing::Read;
 
 const char *Bouncing = R"(struct Ball { double y = 1, v = 0; };
 oce::OdeModel fallOf(Ball &b);
@@ -129,21 +111,7 @@ TEST(EventGraphPrepass, LeavingOutAnyTokenIsReportedOrStillAGraph) {
   // Every single token removed in turn: an error, or a graph that is still
   // read whole (a removed comment, a removed default); never a crash.
   std::string Full = Bouncing;
-  std::vector<std::pair<size_t, size_t>> Words;
-  for (size_t I = 0; I < Full.size();) {
-    if (std::isspace(static_cast<unsigned char>(Full[I]))) {
-      ++I;
-      continue;
-    }
-    size_t J = I + 1;
-    if (std::isalnum(static_cast<unsigned char>(Full[I])) || Full[I] == '_')
-      while (
-          J < Full.size() &&
-          (std::isalnum(static_cast<unsigned char>(Full[J])) || Full[J] == '_'))
-        ++J;
-    Words.push_back({I, J - I});
-    I = J;
-  }
+  std::vector<std::pair<size_t, size_t>> Words = ocepp::testing::words(Full);
   unsigned Reported = 0;
   for (const auto &W : Words) {
     std::string Cut = Full;
