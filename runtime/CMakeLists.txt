@@ -6,6 +6,7 @@ configure_file(src/Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/oce/Version.
 
 add_library(oce_runtime
   src/approaches/InverseDynamics.cpp
+  src/approaches/OptPath.cpp
   src/core/Object.cpp
   src/core/StateArchive.cpp
   src/generic/Dae.cpp
@@ -24,6 +25,7 @@ add_library(oce_runtime
   src/sequencing/EventGraph.cpp
   src/sequencing/Subsystems.cpp
   src/structuring/BandMatrix.cpp
+  src/structuring/CedPath.cpp
   src/structuring/Frame.cpp
   src/structuring/GeneralizedFrame.cpp
   src/structuring/Matrix.cpp

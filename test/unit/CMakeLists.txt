@@ -13,6 +13,7 @@ add_executable(oce_runtime_tests
   runtime/OptimizeTest.cpp
   runtime/RootsTest.cpp
   runtime/FrameTest.cpp
+  runtime/OptPathTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp
