@@ -1,6 +1,7 @@
-# cmake -DPROGRAM=<exe> -DFILECHECK=<FileCheck> -DCHECKS=<file> -P RunAndCheck.cmake
-# Runs PROGRAM, shows its output, and checks it with FileCheck against CHECKS.
-execute_process(COMMAND ${PROGRAM} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+# cmake -DPROGRAM=<exe> [-DARGS=<arguments>] -DFILECHECK=<FileCheck>
+#       -DCHECKS=<file> -P RunAndCheck.cmake
+# Runs PROGRAM (with ARGS), shows its output, and checks it with FileCheck against CHECKS.
+execute_process(COMMAND ${PROGRAM} ${ARGS} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 message("${out}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${PROGRAM} exited with ${rc}")
