@@ -14,6 +14,7 @@ add_executable(oce_runtime_tests
   runtime/RootsTest.cpp
   runtime/FrameTest.cpp
   runtime/OptPathTest.cpp
+  runtime/StationRouteTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp

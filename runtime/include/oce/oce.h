@@ -11,6 +11,7 @@
 #include "oce/approaches/ConstraintStatements.h"
 #include "oce/approaches/InverseDynamics.h"
 #include "oce/approaches/OptPath.h"
+#include "oce/approaches/StationRoute.h"
 #include "oce/core/Dimension.h"
 #include "oce/core/Error.h"
 #include "oce/core/FrameTimes.h"
