@@ -21,6 +21,8 @@ add_executable(oce_runtime_tests
   runtime/EventGraphTest.cpp
   runtime/GeneralizedFrameTest.cpp
   runtime/InverseDynamicsTest.cpp
+  runtime/InverseKinematicsTest.cpp
+  runtime/Robot3Test.cpp
   runtime/SubsystemsTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 # NVectorKernelsTest checks a header private to the runtime's sources.
