@@ -7,6 +7,7 @@ configure_file(src/Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/oce/Version.
 add_library(oce_runtime
   src/approaches/InverseDynamics.cpp
   src/approaches/InverseKinematics.cpp
+  src/approaches/Lagrangian.cpp
   src/approaches/Robot3.cpp
   src/core/Object.cpp
   src/core/StateArchive.cpp

@@ -22,6 +22,7 @@ add_executable(oce_runtime_tests
   runtime/GeneralizedFrameTest.cpp
   runtime/InverseDynamicsTest.cpp
   runtime/InverseKinematicsTest.cpp
+  runtime/LagrangianTest.cpp
   runtime/Robot3Test.cpp
   runtime/SubsystemsTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)

@@ -10,6 +10,7 @@
 #include "oce/Version.h"
 #include "oce/approaches/InverseDynamics.h"
 #include "oce/approaches/InverseKinematics.h"
+#include "oce/approaches/Lagrangian.h"
 #include "oce/approaches/Robot3.h"
 #include "oce/core/Dimension.h"
 #include "oce/core/Error.h"

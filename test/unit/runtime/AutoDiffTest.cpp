@@ -96,4 +96,30 @@ TEST(AutoDiff, GradientOfAVectorFunctionIsAnError) {
   EXPECT_THROW(oce::gradient(Rosenbrock, X, G), oce::Error);
 }
 
+// f(x) = x0^2 x1 + sin(x0 x1) + x0 exp(x2): every kind of mixed term.
+TEST(AutoDiff, HessianIsExact) {
+  auto F = [](const auto &X) {
+    using std::exp;
+    using std::sin;
+    return X[0] * X[0] * X[1] + sin(X[0] * X[1]) + X[0] * exp(X[2]);
+  };
+  VectorXd X(3);
+  X << 0.7, -1.3, 0.4;
+  MatrixXd H;
+  oce::hessian(F, X, H);
+  const double A = X[0], B = X[1], C = X[2], S = std::sin(A * B),
+               Co = std::cos(A * B);
+  MatrixXd Exact(3, 3);
+  Exact << 2 * B - B * B * S, 2 * A + Co - A * B * S, std::exp(C),
+      2 * A + Co - A * B * S, -A * A * S, 0.0, std::exp(C), 0.0,
+      A * std::exp(C);
+  EXPECT_LT((H - Exact).cwiseAbs().maxCoeff(), 1e-14);
+  // A mixed directional derivative u^T H w.
+  VectorXd U(3), W(3);
+  U << 1.0, 2.0, -0.5;
+  W << -0.3, 0.1, 2.0;
+  EXPECT_NEAR(oce::secondDerivative(F, X, U, W), U.dot(Exact * W), 1e-14);
+  EXPECT_THROW(oce::secondDerivative(F, X, U, VectorXd(2)), oce::Error);
+}
+
 } // namespace

@@ -22,7 +22,9 @@
 //
 // Second derivatives along a curve (the acceleration terms of generalized
 // frames, the curvature terms of constraints) come from curveDerivatives(),
-// one evaluation on hyper-dual numbers (Eigen's AutoDiffScalar nested).
+// one evaluation on hyper-dual numbers (Eigen's AutoDiffScalar nested);
+// so do mixed second derivatives u^T H w (secondDerivative()) and Hessians
+// (hessian()), for the mass matrices of Lagrangian physics.
 //
 // A function written only for double (a std::function, a lambda taking
 // Eigen::VectorXd) cannot be differentiated that way; differentiate() then
@@ -243,6 +245,47 @@ void curveDerivatives(const F &Function, const Eigen::VectorXd &Q,
     First[I] = R[I].value().derivatives()[0];
     Second[I] = R[I].derivatives()[0].derivatives()[0];
   }
+}
+
+/// u^T (d^2F/dx^2) w for a scalar F at X, exactly: one evaluation on
+/// hyper-dual numbers seeded x + e1 u + e2 w (the e1 e2 part of F). F is
+/// written for any scalar type.
+template <typename F>
+double secondDerivative(const F &Function, const Eigen::VectorXd &X,
+                        const Eigen::VectorXd &U, const Eigen::VectorXd &W) {
+  using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  using D1 = Eigen::Matrix<double, 1, 1>;
+  if (U.size() != X.size() || W.size() != X.size())
+    throw Error("oce::secondDerivative: x and the two directions must have "
+                "the same size (" +
+                std::to_string(X.size()) + ", " + std::to_string(U.size()) +
+                ", " + std::to_string(W.size()) + ")");
+  VectorX<HyperDual> Z(X.size());
+  for (Eigen::Index I = 0; I < X.size(); ++I) {
+    Eigen::Matrix<Inner, 1, 1> Outer;
+    Outer(0) = Inner(W[I], D1(0.0));
+    Z[I] = HyperDual(Inner(X[I], D1(U[I])), Outer);
+  }
+  VectorX<HyperDual> R =
+      detail::asVector<HyperDual>(Function(std::as_const(Z)));
+  if (R.size() != 1)
+    throw Error("oce::secondDerivative: the function returned " +
+                std::to_string(R.size()) + " values, not one");
+  return R[0].derivatives()[0].derivatives()[0];
+}
+
+/// The Hessian of a scalar F at X (n x n, symmetric), exactly: n (n + 1) / 2
+/// hyper-dual evaluations, one per entry on and above the diagonal.
+template <typename F>
+void hessian(const F &Function, const Eigen::VectorXd &X, Eigen::MatrixXd &H) {
+  const Eigen::Index N = X.size();
+  H.resize(N, N);
+  for (Eigen::Index I = 0; I < N; ++I)
+    for (Eigen::Index J = I; J < N; ++J) {
+      H(I, J) = secondDerivative(Function, X, Eigen::VectorXd::Unit(N, I),
+                                 Eigen::VectorXd::Unit(N, J));
+      H(J, I) = H(I, J);
+    }
 }
 
 } // namespace oce
