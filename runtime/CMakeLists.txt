@@ -9,6 +9,7 @@ add_library(oce_runtime
   src/approaches/InverseKinematics.cpp
   src/approaches/Lagrangian.cpp
   src/approaches/Robot3.cpp
+  src/approaches/Variational.cpp
   src/core/Object.cpp
   src/core/StateArchive.cpp
   src/generic/Dae.cpp

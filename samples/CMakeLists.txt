@@ -10,6 +10,7 @@ add_subdirectory(flexible_cubes)
 add_subdirectory(pendulum_flexible)
 add_subdirectory(ik_robot3)
 add_subdirectory(double_pendulum)
+add_subdirectory(brachistochrone)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.

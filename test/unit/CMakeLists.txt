@@ -24,6 +24,7 @@ add_executable(oce_runtime_tests
   runtime/InverseKinematicsTest.cpp
   runtime/LagrangianTest.cpp
   runtime/Robot3Test.cpp
+  runtime/VariationalTest.cpp
   runtime/SubsystemsTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 # NVectorKernelsTest checks a header private to the runtime's sources.

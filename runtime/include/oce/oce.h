@@ -12,6 +12,7 @@
 #include "oce/approaches/InverseKinematics.h"
 #include "oce/approaches/Lagrangian.h"
 #include "oce/approaches/Robot3.h"
+#include "oce/approaches/Variational.h"
 #include "oce/core/Dimension.h"
 #include "oce/core/Error.h"
 #include "oce/core/FrameTimes.h"
