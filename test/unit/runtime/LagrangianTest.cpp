@@ -95,7 +95,7 @@ TEST(Lagrangian, PendulumPeriodMatchesTheEllipticIntegral) {
     }
     const double Exact = 4.0 * std::sqrt(Length / G) *
                          std::comp_ellint_1(std::sin(Theta0 / 2.0));
-    EXPECT_NEAR((Zeros[2] - Zeros[0]) / Exact, 1.0, 1e-9)
+    EXPECT_NEAR((Zeros[2] - Zeros[0]) / Exact, 1.0, 2e-10) // measured 2e-11
         << "theta0 = " << Theta0;
   }
 }
@@ -132,7 +132,7 @@ TEST(Lagrangian, ChargeInAMagneticFieldCircles) {
     Vector2d Exact(V / W * std::sin(W * T), V / W * (std::cos(W * T) - 1.0));
     Worst = std::max(Worst, (System.q() - Exact).norm());
   });
-  EXPECT_LT(Worst, 1e-7);
+  EXPECT_LT(Worst, 2e-9); // measured 1.5e-10
   EXPECT_NEAR(System.energy(), 0.5 * Mass * V * V, 1e-8);
   // The canonical momentum is not m v: it carries the field's part.
   VectorXd P = System.momenta(Vector2d(1.0, 2.0), Vector2d(0.5, -0.5));
@@ -160,7 +160,7 @@ TEST(Lagrangian, GeneralizedForcesDampAnOscillator) {
         std::exp(-Zeta * T) * (std::cos(Wd * T) + Zeta / Wd * std::sin(Wd * T));
     Worst = std::max(Worst, std::fabs(System.q()[0] - Exact));
   });
-  EXPECT_LT(Worst, 1e-8);
+  EXPECT_LT(Worst, 2e-9);                     // measured 1.5e-10
   EXPECT_LT(System.energy(), 0.5 * K * 0.05); // most of it dissipated
 }
 
