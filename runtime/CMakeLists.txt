@@ -6,8 +6,12 @@ configure_file(src/Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/oce/Version.
 
 add_library(oce_runtime
   src/approaches/InverseDynamics.cpp
+  src/approaches/InverseKinematics.cpp
+  src/approaches/Lagrangian.cpp
   src/approaches/OptPath.cpp
+  src/approaches/Robot3.cpp
   src/approaches/StationRoute.cpp
+  src/approaches/Variational.cpp
   src/core/Object.cpp
   src/core/StateArchive.cpp
   src/generic/Dae.cpp

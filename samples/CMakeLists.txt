@@ -8,6 +8,9 @@ add_subdirectory(rocket)
 add_subdirectory(rigid_assembly)
 add_subdirectory(flexible_cubes)
 add_subdirectory(pendulum_flexible)
+add_subdirectory(ik_robot3)
+add_subdirectory(double_pendulum)
+add_subdirectory(brachistochrone)
 add_subdirectory(obstacle_course)
 
 # The flagship sample, for the README's first command: build and run it,
