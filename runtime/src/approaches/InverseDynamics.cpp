@@ -24,23 +24,36 @@
 namespace oce {
 
 struct InverseDynamics::Solver {
+  /// Each constraint's first row in A. The constraints are numbered in a
+  /// fill-reducing order (AMD on the graph of constraints sharing a body),
+  /// found once, so that A is assembled already permuted and the LDL^T
+  /// factorises it in place, without copying or permuting it at each call.
   std::vector<int> RowOf;
   int Rows = 0;
   std::vector<ConstraintTerms> Terms;
   std::vector<Eigen::VectorXd> Pos, Vel, Acc;
+  std::vector<bool> ThreeRows; ///< rows() == 3: the fixed-size path
+  /// Per constraint and point, s if J's block is s I (0: a general block).
+  std::vector<std::vector<double>> Identity;
   /// For each body, the (constraint, point slot) pairs on it.
   std::vector<std::vector<std::pair<int, int>>> Touching;
   std::vector<Eigen::Triplet<double>> Triplets;
-  /// A block J_c1,p1 K J_c2,p2^T of A and where its entries live in A.
+  /// A block J_c1,p1 K J_c2,p2^T of A and where its entries live in A's
+  /// upper triangle (null: below the diagonal, given by the mirror block).
   struct Block {
     int Body, C1, P1, C2, P2;
+    bool Fixed;   ///< both constraints of 3 rows
+    double Scale; ///< s1 s2 if both J blocks are s I: the block is s1 s2 K
     std::vector<double *> Slots; ///< row by row
   };
   std::vector<Block> Blocks;
   Eigen::MatrixXd JK, Blk; ///< scratch, reused
   Eigen::VectorXd Ja;      ///< scratch, reused
+  /// The upper triangle of A.
   Eigen::SparseMatrix<double> A;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> LDLT;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper,
+                        Eigen::NaturalOrdering<int>>
+      LDLT;
   bool Analyzed = false;
   Eigen::VectorXd B, Lambda;
   std::set<std::string> Warned;
@@ -127,13 +140,14 @@ void InverseDynamics::prepare() {
   }
   S = std::make_unique<Solver>();
   S->Touching.assign(Bodies.size(), {});
-  S->Terms.resize(Constraints.size());
-  S->Pos.resize(Constraints.size());
-  S->Vel.resize(Constraints.size());
-  S->Acc.resize(Constraints.size());
-  for (std::size_t C = 0; C < Constraints.size(); ++C) {
-    S->RowOf.push_back(S->Rows);
-    S->Rows += Constraints[C]->rows();
+  const int NC = static_cast<int>(Constraints.size());
+  S->Terms.resize(NC);
+  S->Pos.resize(NC);
+  S->Vel.resize(NC);
+  S->Acc.resize(NC);
+  S->ThreeRows.resize(NC);
+  S->Identity.resize(NC);
+  for (int C = 0; C < NC; ++C) {
     const auto &Pts = Constraints[C]->points();
     for (std::size_t P = 0; P < Pts.size(); ++P) {
       auto It = Index.find(&Pts[P]->body());
@@ -141,12 +155,38 @@ void InverseDynamics::prepare() {
         throw Error("InverseDynamics: constraint '" + Constraints[C]->name() +
                     "' has a point on " + Pts[P]->body().describe() +
                     ", which was not added with add_body");
-      S->Touching[It->second].push_back(
-          {static_cast<int>(C), static_cast<int>(P)});
+      S->Touching[It->second].push_back({C, static_cast<int>(P)});
     }
     S->Pos[C].resize(3 * Pts.size());
     S->Vel[C].resize(3 * Pts.size());
     S->Acc[C].resize(3 * Pts.size());
+    S->ThreeRows[C] = Constraints[C]->rows() == 3;
+    S->Identity[C].assign(Pts.size(), 0.0);
+    if (S->ThreeRows[C])
+      for (std::size_t P = 0; P < Pts.size(); ++P)
+        S->Identity[C][P] =
+            Constraints[C]->identityJacobian(static_cast<int>(P));
+  }
+  // The constraints' order in A: AMD on the graph of constraints that share
+  // a body (A's pattern, one node per constraint).
+  S->RowOf.assign(NC, 0);
+  if (NC > 0) {
+    std::vector<Eigen::Triplet<double>> Pattern;
+    for (const auto &On : S->Touching)
+      for (auto [C1, P1] : On)
+        for (auto [C2, P2] : On)
+          Pattern.emplace_back(C1, C2, 1.0);
+    for (int C = 0; C < NC; ++C)
+      Pattern.emplace_back(C, C, 1.0);
+    Eigen::SparseMatrix<double> G(NC, NC);
+    G.setFromTriplets(Pattern.begin(), Pattern.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Inverse;
+    Eigen::AMDOrdering<int>()(G, Inverse);
+    for (int K = 0; K < NC; ++K) {
+      const int C = Inverse.size() == NC ? Inverse.indices()[K] : K;
+      S->RowOf[C] = S->Rows;
+      S->Rows += Constraints[C]->rows();
+    }
   }
   S->B.resize(S->Rows);
   S->Lambda.setZero(S->Rows);
@@ -173,45 +213,77 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
   for (std::size_t C = 0; C < Constraints.size(); ++C) {
     const ID_Constraint &Con = *Constraints[C];
     const auto &Pts = Con.points();
+    Eigen::VectorXd &Pos = Sv.Pos[C], &Vel = Sv.Vel[C], &Acc = Sv.Acc[C];
     for (std::size_t P = 0; P < Pts.size(); ++P) {
       const ID_Body &Body = Pts[P]->body();
-      Sv.Pos[C].segment<3>(3 * P) = Body.pointPosition(*Pts[P]).eigen();
-      Sv.Vel[C].segment<3>(3 * P) = Body.pointVelocity(*Pts[P]).eigen();
-      Sv.Acc[C].segment<3>(3 * P) = Body.pointAcceleration(*Pts[P]).eigen();
+      Pos.segment<3>(3 * P) = Body.pointPosition(*Pts[P]).eigen();
+      Vel.segment<3>(3 * P) = Body.pointVelocity(*Pts[P]).eigen();
+      Acc.segment<3>(3 * P) = Body.pointAcceleration(*Pts[P]).eigen();
     }
     ConstraintTerms &Tm = Sv.Terms[C];
-    Con.evaluate(T, Sv.Pos[C], Sv.Vel[C], Tm);
+    Con.evaluate(T, Pos, Vel, Tm);
     if (Tm.D.size() != Con.rows() || Tm.J.rows() != Con.rows() ||
-        Tm.J.cols() != Sv.Pos[C].size())
+        Tm.J.cols() != Pos.size() || Tm.DDot.size() != Con.rows() ||
+        Tm.Curvature.size() != Con.rows())
       throw Error("constraint '" + Con.name() +
                   "': its deviation terms have the wrong sizes");
-    double Tau = Con.tau() > 0 ? Con.tau() : DefaultTau;
-    Sv.Ja.noalias() = Tm.J * Sv.Acc[C];
-    Sv.B.segment(Sv.RowOf[C], Con.rows()) =
-        -(Sv.Ja + Tm.Curvature + (2.0 / Tau) * Tm.DDot + Tm.D / (Tau * Tau));
+    const double Tau = Con.tau() > 0 ? Con.tau() : DefaultTau;
+    const double A1 = 2.0 / Tau, A0 = 1.0 / (Tau * Tau);
+    if (Sv.ThreeRows[C]) {
+      // The built-ins' case, in fixed-size arithmetic: B = -(J a + ...).
+      Eigen::Vector3d Ja = Eigen::Vector3d::Zero();
+      for (std::size_t P = 0; P < Pts.size(); ++P)
+        if (const double Sc = Sv.Identity[C][P])
+          Ja += Sc * Acc.segment<3>(3 * P);
+        else
+          Ja.noalias() += Tm.J.block<3, 3>(0, 3 * P) * Acc.segment<3>(3 * P);
+      Sv.B.segment<3>(Sv.RowOf[C]) =
+          -(Ja + Tm.Curvature.head<3>() + A1 * Tm.DDot.head<3>() +
+            A0 * Tm.D.head<3>());
+    } else {
+      Sv.Ja.noalias() = Tm.J * Acc;
+      Sv.B.segment(Sv.RowOf[C], Con.rows()) =
+          -(Sv.Ja + Tm.Curvature + A1 * Tm.DDot + A0 * Tm.D);
+    }
   }
   if (Sv.Rows > 0) {
     // A = sum over bodies of J K J^T for point pairs on the same body. The
-    // pattern never changes: it is built once, and each evaluation adds the
-    // blocks straight into the matrix's values.
+    // pattern never changes: it is built once (the upper triangle, in the
+    // constraints' fill-reducing order), and each evaluation adds the blocks
+    // straight into the matrix's values.
     if (!Sv.Analyzed) {
       for (std::size_t Bi = 0; Bi < Bodies.size(); ++Bi)
         for (auto [C1, P1] : Sv.Touching[Bi])
           for (auto [C2, P2] : Sv.Touching[Bi]) {
-            Solver::Block Bk{static_cast<int>(Bi), C1, P1, C2, P2, {}};
+            Solver::Block Bk{static_cast<int>(Bi),
+                             C1,
+                             P1,
+                             C2,
+                             P2,
+                             Sv.ThreeRows[C1] && Sv.ThreeRows[C2],
+                             Sv.ThreeRows[C1] && Sv.ThreeRows[C2]
+                                 ? Sv.Identity[C1][P1] * Sv.Identity[C2][P2]
+                                 : 0.0,
+                             {}};
+            bool Any = false;
             for (int R = 0; R < Constraints[C1]->rows(); ++R)
               for (int Q = 0; Q < Constraints[C2]->rows(); ++Q)
-                Sv.Triplets.emplace_back(Sv.RowOf[C1] + R, Sv.RowOf[C2] + Q,
-                                         1.0);
-            Sv.Blocks.push_back(Bk);
+                if (Sv.RowOf[C1] + R <= Sv.RowOf[C2] + Q) {
+                  Sv.Triplets.emplace_back(Sv.RowOf[C1] + R, Sv.RowOf[C2] + Q,
+                                           1.0);
+                  Any = true;
+                }
+            if (Any)
+              Sv.Blocks.push_back(Bk);
           }
       Sv.A.setFromTriplets(Sv.Triplets.begin(), Sv.Triplets.end());
       Sv.A.makeCompressed();
       for (Solver::Block &Bk : Sv.Blocks)
         for (int R = 0; R < Constraints[Bk.C1]->rows(); ++R)
-          for (int Q = 0; Q < Constraints[Bk.C2]->rows(); ++Q)
-            Bk.Slots.push_back(
-                &Sv.A.coeffRef(Sv.RowOf[Bk.C1] + R, Sv.RowOf[Bk.C2] + Q));
+          for (int Q = 0; Q < Constraints[Bk.C2]->rows(); ++Q) {
+            const int Row = Sv.RowOf[Bk.C1] + R, Col = Sv.RowOf[Bk.C2] + Q;
+            Bk.Slots.push_back(Row <= Col ? &Sv.A.coeffRef(Row, Col) : nullptr);
+          }
       Sv.LDLT.analyzePattern(Sv.A);
       Sv.Analyzed = true;
     }
@@ -219,7 +291,21 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
     for (const Solver::Block &Bk : Sv.Blocks) {
       const ID_Point &A1 = *Constraints[Bk.C1]->points()[Bk.P1];
       const ID_Point &A2 = *Constraints[Bk.C2]->points()[Bk.P2];
-      Eigen::Matrix3d K = Bodies[Bk.Body]->mobility(A1, A2);
+      const Eigen::Matrix3d K = Bodies[Bk.Body]->mobility(A1, A2);
+      if (Bk.Fixed) {
+        Eigen::Matrix3d Blk;
+        if (Bk.Scale != 0)
+          Blk = Bk.Scale * K;
+        else
+          Blk.noalias() =
+              Sv.Terms[Bk.C1].J.block<3, 3>(0, 3 * Bk.P1) * K *
+              Sv.Terms[Bk.C2].J.block<3, 3>(0, 3 * Bk.P2).transpose();
+        for (int R = 0, K2 = 0; R < 3; ++R)
+          for (int Q = 0; Q < 3; ++Q, ++K2)
+            if (double *Slot = Bk.Slots[K2])
+              *Slot += Blk(R, Q);
+        continue;
+      }
       Sv.JK.noalias() = Sv.Terms[Bk.C1].J.middleCols<3>(3 * Bk.P1) * K;
       Sv.Blk.noalias() =
           Sv.JK * Sv.Terms[Bk.C2].J.middleCols<3>(3 * Bk.P2).transpose();
@@ -227,8 +313,9 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
       const Eigen::Index Rows = Sv.Blk.rows(), Cols = Sv.Blk.cols();
       std::size_t K2 = 0;
       for (Eigen::Index R = 0; R < Rows; ++R)
-        for (Eigen::Index Q = 0; Q < Cols; ++Q)
-          *Bk.Slots[K2++] += V[R + Q * Rows];
+        for (Eigen::Index Q = 0; Q < Cols; ++Q, ++K2)
+          if (double *Slot = Bk.Slots[K2])
+            *Slot += V[R + Q * Rows];
     }
     Sv.LDLT.factorize(Sv.A);
     bool Full = Sv.LDLT.info() == Eigen::Success;
@@ -246,8 +333,10 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
       ++Sv.LeastSquares;
       Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>
           QR;
-      Sv.A.makeCompressed();
-      QR.compute(Sv.A);
+      // QR wants the whole of A, not its upper triangle.
+      Eigen::SparseMatrix<double> Whole = Sv.A.selfadjointView<Eigen::Upper>();
+      Whole.makeCompressed();
+      QR.compute(Whole);
       Sv.Lambda = QR.solve(Sv.B);
       if (!Sv.Lambda.allFinite())
         Sv.Lambda.setZero();
@@ -258,8 +347,9 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
       std::sort(Deficient.begin(), Deficient.end());
       std::string Names;
       for (int Row : Deficient)
-        for (std::size_t C = Constraints.size(); C-- > 0;)
-          if (Sv.RowOf[C] <= Row) {
+        for (std::size_t C = 0; C < Constraints.size(); ++C)
+          if (Sv.RowOf[C] <= Row &&
+              Row < Sv.RowOf[C] + Constraints[C]->rows()) {
             std::string N =
                 "'" + Constraints[C]->name() + "' (#" + std::to_string(C) + ")";
             if (Names.find(N) == std::string::npos)
@@ -273,9 +363,22 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
     }
     for (std::size_t C = 0; C < Constraints.size(); ++C) {
       const auto &Pts = Constraints[C]->points();
+      const Eigen::MatrixXd &J = Sv.Terms[C].J;
+      if (Sv.ThreeRows[C]) {
+        const Eigen::Vector3d L = Sv.Lambda.segment<3>(Sv.RowOf[C]);
+        for (std::size_t P = 0; P < Pts.size(); ++P)
+          if (const double Sc = Sv.Identity[C][P])
+            Pts[P]->body().applyForce(*Pts[P],
+                                      Vector3(Eigen::Vector3d(Sc * L)));
+          else
+            Pts[P]->body().applyForce(
+                *Pts[P], Vector3(Eigen::Vector3d(
+                             J.block<3, 3>(0, 3 * P).transpose() * L)));
+        continue;
+      }
       auto L = Sv.Lambda.segment(Sv.RowOf[C], Constraints[C]->rows());
       for (std::size_t P = 0; P < Pts.size(); ++P) {
-        Eigen::Vector3d F = Sv.Terms[C].J.middleCols<3>(3 * P).transpose() * L;
+        Eigen::Vector3d F = J.middleCols<3>(3 * P).transpose() * L;
         Pts[P]->body().applyForce(*Pts[P], Vector3(F));
       }
     }

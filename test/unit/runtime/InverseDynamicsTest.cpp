@@ -129,6 +129,34 @@ TEST(InverseDynamics, PointTracksItsPath) {
   EXPECT_LE(Worst, 1e-6);
 }
 
+TEST(InverseDynamics, BuiltInJacobiansAreTheIdentitiesTheyDeclare) {
+  // The engine uses identityJacobian(P) = s instead of J's block s I.
+  oce::ID_Sphere A(1.0, 0.1, Vector3(0, 0, 0)), B(1.0, 0.1, Vector3(1, 0, 0));
+  oce::ID_Point PA(Vector3(), A), PB(Vector3(), B);
+  oce::ID_Nail Nail(Vector3(0.2, 0.1, 0));
+  oce::BezPath Line({Vector3(0, 0, 0), Vector3(0.5, 1, 0), Vector3(1, 1, 1)},
+                    {0.0, 0.5, 1.0});
+  oce::PointToNail ToNail(Nail, PA);
+  oce::PointToPoint ToPoint(PA, PB);
+  oce::PointToPath ToPath(PA, Line);
+  Eigen::VectorXd Pos(6), Vel(6);
+  Pos << 0.3, -0.2, 0.5, 1.1, 0.4, -0.3;
+  Vel << 0.1, 0.2, -0.3, 0.4, -0.5, 0.6;
+  for (const oce::ID_Constraint *C :
+       std::vector<const oce::ID_Constraint *>{&ToNail, &ToPoint, &ToPath}) {
+    const Eigen::Index K = 3 * static_cast<Eigen::Index>(C->points().size());
+    oce::ConstraintTerms Tm;
+    const Eigen::VectorXd P0 = Pos.head(K), V0 = Vel.head(K);
+    C->evaluate(0.3, P0, V0, Tm);
+    for (std::size_t P = 0; P < C->points().size(); ++P) {
+      const double S = C->identityJacobian(static_cast<int>(P));
+      ASSERT_NE(S, 0.0) << C->name();
+      EXPECT_EQ(Tm.J.middleCols<3>(3 * P), S * Eigen::Matrix3d::Identity())
+          << C->name() << " point " << P;
+    }
+  }
+}
+
 TEST(InverseDynamics, RedundantConstraintsRunWithoutNaNAndWarn) {
   Pendulum P;
   P.System.PointToNail(P.Nail, P.End); // the same point nailed twice

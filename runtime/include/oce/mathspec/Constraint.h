@@ -56,6 +56,14 @@ public:
   double tau() const { return Tau; }
   void setTau(double T);
 
+  /// If J's block of point P is s I for a constant s in every state (the
+  /// built-ins: p - nail, p1 - p2), s; else 0. Lets the engine skip the
+  /// 3 x 3 products with it.
+  virtual double identityJacobian(int P) const {
+    (void)P;
+    return 0.0;
+  }
+
   /// The terms at time T, point positions Pos and velocities Vel (3k each).
   virtual void evaluate(double T, const Eigen::VectorXd &Pos,
                         const Eigen::VectorXd &Vel,
@@ -72,6 +80,7 @@ private:
 class PointToNail : public ID_Constraint {
 public:
   PointToNail(const ID_Nail &N, ID_Point &P, double Tau = 0.0);
+  double identityJacobian(int) const override { return 1.0; }
   void evaluate(double T, const Eigen::VectorXd &Pos,
                 const Eigen::VectorXd &Vel,
                 ConstraintTerms &Out) const override;
@@ -84,6 +93,7 @@ private:
 class PointToPoint : public ID_Constraint {
 public:
   PointToPoint(ID_Point &P1, ID_Point &P2, double Tau = 0.0);
+  double identityJacobian(int P) const override { return P == 0 ? 1.0 : -1.0; }
   void evaluate(double T, const Eigen::VectorXd &Pos,
                 const Eigen::VectorXd &Vel,
                 ConstraintTerms &Out) const override;
@@ -94,6 +104,7 @@ public:
 class PointToPath : public ID_Constraint {
 public:
   PointToPath(ID_Point &P, const GenericPath &Path, double Tau = 0.0);
+  double identityJacobian(int) const override { return 1.0; }
   void evaluate(double T, const Eigen::VectorXd &Pos,
                 const Eigen::VectorXd &Vel,
                 ConstraintTerms &Out) const override;
