@@ -65,6 +65,7 @@ struct GenericOde::Impl {
   std::exception_ptr Thrown;
   const OdeFunction *Fn = nullptr;
   const OdeRootFunction *Gn = nullptr;
+  const OdePreconditioner *Pre = nullptr;
   int RootCount = 0;
   Eigen::VectorXd YIn, DyDx, GOut;
 
@@ -126,6 +127,30 @@ int roots(realtype X, N_Vector Y, realtype *G, void *Data) {
   for (Eigen::Index I = 0; I < P->GOut.size(); ++I)
     G[I] = P->GOut[I];
   return 0;
+}
+
+int precSetup(realtype X, N_Vector Y, N_Vector, booleantype JacobianOk,
+              booleantype *JacobianCurrent, realtype Gamma, void *Data) {
+  auto *P = static_cast<GenericOde::Impl *>(Data);
+  try {
+    *JacobianCurrent = P->Pre->Setup(X, view(Y), JacobianOk != 0, Gamma);
+  } catch (...) {
+    P->Thrown = std::current_exception();
+    return -1;
+  }
+  return 0;
+}
+
+int precSolve(realtype X, N_Vector Y, N_Vector, N_Vector R, N_Vector Z,
+              realtype Gamma, realtype, int, void *Data) {
+  auto *P = static_cast<GenericOde::Impl *>(Data);
+  try {
+    P->Pre->Solve(X, view(Y), view(R), view(Z), Gamma);
+  } catch (...) {
+    P->Thrown = std::current_exception();
+    return -1;
+  }
+  return view(Z).allFinite() ? 0 : 1; // 1: recoverable, CVODE retries
 }
 
 void handler(int, const char *, const char *Function, char *Msg, void *Data) {
@@ -206,6 +231,14 @@ void GenericOde::setKrylovDimension(int MaxL) {
   P.reset(); // takes effect at the next solve, from the current state
 }
 
+void GenericOde::setPreconditioner(OdePreconditioner Pre) {
+  if (static_cast<bool>(Pre.Setup) != static_cast<bool>(Pre.Solve))
+    throw OdeError("GenericOde::setPreconditioner: needs both Setup and "
+                   "Solve (or neither, for none)");
+  Preconditioner = std::move(Pre);
+  P.reset(); // takes effect at the next solve, from the current state
+}
+
 void GenericOde::setRootFunction(int Count, OdeRootFunction RootFn) {
   RootCount = Count;
   G = std::move(RootFn);
@@ -245,9 +278,15 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
       Flag |= CVodeSetLinearSolver(P->Mem, P->LS, P->A);
     } else if (Active == OdeMethod::BDFKrylov) {
       // Matrix-free: no SUNMatrix, J v by CVODE's difference quotient.
-      P->LS = SUNLinSol_SPGMR(P->Y, SUN_PREC_NONE, KrylovDimension, P->Ctx);
+      const bool Pre = static_cast<bool>(Preconditioner.Solve);
+      P->LS = SUNLinSol_SPGMR(P->Y, Pre ? SUN_PREC_LEFT : SUN_PREC_NONE,
+                              KrylovDimension, P->Ctx);
       Flag |= P->LS ? 0 : -1;
       Flag |= CVodeSetLinearSolver(P->Mem, P->LS, nullptr);
+      if (Pre) {
+        P->Pre = &Preconditioner;
+        Flag |= CVodeSetPreconditioner(P->Mem, precSetup, precSolve);
+      }
     } else {
       P->NLS = SUNNonlinSol_FixedPoint(P->Y, 0, P->Ctx);
       Flag |= CVodeSetNonlinearSolver(P->Mem, P->NLS);
@@ -499,6 +538,8 @@ OdeStatistics GenericOde::statistics() const {
     if (Active == OdeMethod::BDFKrylov) {
       CVodeGetNumLinIters(P->Mem, &Now.LinearIterations);
       CVodeGetNumLinConvFails(P->Mem, &Now.LinearConvergenceFailures);
+      CVodeGetNumPrecEvals(P->Mem, &Now.PreconditionerEvaluations);
+      CVodeGetNumPrecSolves(P->Mem, &Now.PreconditionerSolves);
     }
   } else {
     ERKStepGetNumSteps(P->Mem, &Now.Steps);
@@ -512,6 +553,8 @@ OdeStatistics GenericOde::statistics() const {
   S.ErrorTestFailures += Now.ErrorTestFailures;
   S.LinearIterations += Now.LinearIterations;
   S.LinearConvergenceFailures += Now.LinearConvergenceFailures;
+  S.PreconditionerEvaluations += Now.PreconditionerEvaluations;
+  S.PreconditionerSolves += Now.PreconditionerSolves;
   S.LastStep = Now.LastStep;
   return S;
 }

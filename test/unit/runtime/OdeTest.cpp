@@ -2,6 +2,7 @@
 
 #include "oce/generic/Ode.h"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -204,6 +205,73 @@ TEST(GenericOde, BDFKrylovSolvesAStiffProblemWithoutAMatrix) {
   // Adams is held to steps of about 1 / |fastest rate| (6e-6 s here).
   EXPECT_GT(Adams.Steps, 20 * Krylov.Steps)
       << Adams.Steps << " Adams steps, " << Krylov.Steps << " BDFKrylov";
+}
+
+TEST(GenericOde, BDFKrylovIsPreconditionedByTheUsersSolve) {
+  // The heat equation again, with P = I - gamma A factorised in Setup (A,
+  // tridiagonal, is f's Jacobian): the hook is called, GMRES needs about
+  // one iteration per Newton system, and the answer is the unpreconditioned
+  // one's.
+  const Heat H(199);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(H.N, H.N);
+  for (int I = 0; I < H.N; ++I) {
+    A(I, I) = -2 / (H.Dx * H.Dx);
+    if (I > 0)
+      A(I, I - 1) = A(I - 1, I) = 1 / (H.Dx * H.Dx);
+  }
+  long Setups = 0, Solves = 0, Fresh = 0;
+  double SetupGamma = 0;
+  Eigen::LDLT<Eigen::MatrixXd> P;
+  oce::OdePreconditioner Pre;
+  Pre.Setup = [&](double, const Eigen::Ref<const VectorXd> &Y, bool JacobianOk,
+                  double Gamma) {
+    EXPECT_EQ(Y.size(), H.N);
+    ++Setups;
+    Fresh += JacobianOk ? 0 : 1;
+    SetupGamma = Gamma;
+    P.compute(Eigen::MatrixXd::Identity(H.N, H.N) - Gamma * A);
+    return !JacobianOk;
+  };
+  Pre.Solve = [&](double, const Eigen::Ref<const VectorXd> &Y,
+                  const Eigen::Ref<const VectorXd> &R, Eigen::Ref<VectorXd> Z,
+                  double Gamma) {
+    ++Solves;
+    EXPECT_EQ(Y.size(), H.N);
+    EXPECT_NEAR(Gamma, SetupGamma, 0.5 * SetupGamma);
+    Z = P.solve(R);
+  };
+  auto Run = [&H](const oce::OdePreconditioner *With, VectorXd &U) {
+    GenericOde Ode(OdeMethod::BDFKrylov, H.N, 0.0, H, 1e-8);
+    if (With)
+      Ode.setPreconditioner(*With);
+    U = H.exact(0.0, 150);
+    Ode.solveTo(0.1, U);
+    EXPECT_LT((U - H.exact(0.1, 150)).cwiseAbs().maxCoeff(), 1e-5);
+    return Ode.statistics();
+  };
+  VectorXd Plain, Preconditioned;
+  oce::OdeStatistics Without = Run(nullptr, Plain);
+  oce::OdeStatistics With = Run(&Pre, Preconditioned);
+  EXPECT_GT(Setups, 0);
+  EXPECT_GT(Fresh, 0);
+  EXPECT_GT(Solves, 0);
+  EXPECT_EQ(With.PreconditionerEvaluations, Fresh);
+  EXPECT_EQ(With.PreconditionerSolves, Solves);
+  EXPECT_EQ(Without.PreconditionerSolves, 0);
+  EXPECT_EQ(With.LinearConvergenceFailures, 0);
+  EXPECT_LT(With.LinearIterations, Without.LinearIterations);
+  EXPECT_LT((Preconditioned - Plain).cwiseAbs().maxCoeff(), 1e-6);
+  // Both functions or neither; an exception from them comes out of solve.
+  oce::OdePreconditioner Half;
+  Half.Solve = Pre.Solve;
+  GenericOde Ode(OdeMethod::BDFKrylov, H.N, 0.0, H, 1e-8);
+  EXPECT_THROW(Ode.setPreconditioner(Half), oce::OdeError);
+  oce::OdePreconditioner Throws = Pre;
+  Throws.Setup = [](double, const Eigen::Ref<const VectorXd> &, bool,
+                    double) -> bool { throw std::runtime_error("psetup"); };
+  Ode.setPreconditioner(Throws);
+  VectorXd U = H.exact(0.0, 150);
+  EXPECT_THROW(Ode.solveTo(0.1, U), std::runtime_error);
 }
 
 /// Undamped oscillators x'' = -w_k^2 x, w_k from 1 to 3000 rad/s (the

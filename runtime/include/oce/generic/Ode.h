@@ -61,12 +61,37 @@ using OdeFunction = std::function<void(double X, const Eigen::VectorXd &Y,
 using OdeRootFunction =
     std::function<void(double X, const Eigen::VectorXd &Y, Eigen::VectorXd &G)>;
 
+/// A preconditioner for BDFKrylov's Newton systems (I - gamma J) z = r,
+/// J = df/dy: GMRES then solves the left-preconditioned system and needs
+/// far fewer iterations when P ~ I - gamma J. CVODE calls Setup when it
+/// updates its linear-solver data (at the start, when gamma has changed
+/// much, every 20 steps, after a convergence failure): JacobianOk false
+/// asks for J re-evaluated at (x, y); true allows the last one to be kept
+/// with the new gamma. Setup returns whether it re-evaluated J. Solve
+/// writes z ~ P^-1 r at the Newton iterate (x, y), for the gamma of the
+/// last Setup (CVODE passes the current one, which may differ slightly). An
+/// exception thrown from either comes out of solve() as it was thrown.
+struct OdePreconditioner {
+  std::function<bool(double X, const Eigen::Ref<const Eigen::VectorXd> &Y,
+                     bool JacobianOk, double Gamma)>
+      Setup;
+  std::function<void(double X, const Eigen::Ref<const Eigen::VectorXd> &Y,
+                     const Eigen::Ref<const Eigen::VectorXd> &R,
+                     Eigen::Ref<Eigen::VectorXd> Z, double Gamma)>
+      Solve;
+};
+
 struct OdeStatistics {
   long Steps = 0;
   long RhsEvaluations = 0;      ///< every f, difference quotients included
   long JacobianEvaluations = 0; ///< BDF only
   long LinearIterations = 0;    ///< BDFKrylov: GMRES iterations
   long LinearConvergenceFailures = 0; ///< BDFKrylov: GMRES did not converge
+  /// BDFKrylov with a preconditioner: Setup calls that asked for J
+  /// re-evaluated (CVODE's count; those allowed to keep it are not
+  /// counted), and Solve calls.
+  long PreconditionerEvaluations = 0;
+  long PreconditionerSolves = 0;
   long ErrorTestFailures = 0;
   double LastStep = 0;
 };
@@ -100,6 +125,10 @@ public:
   /// BDFKrylov: the largest Krylov subspace GMRES builds per Newton system
   /// (0: SUNDIALS' default, 5). Takes effect at the next (re)start.
   void setKrylovDimension(int MaxL);
+  /// BDFKrylov: precondition GMRES with P (both functions set), or, with
+  /// an empty P, not at all (the default). Takes effect at the next
+  /// (re)start.
+  void setPreconditioner(OdePreconditioner P);
   /// Root functions to locate while solving (see solve()).
   void setRootFunction(int Count, OdeRootFunction G);
 
@@ -172,6 +201,7 @@ private:
   Eigen::VectorXd ATol;
   double EulerStep = 0;
   int KrylovDimension = 0;
+  OdePreconditioner Preconditioner;
   int MaxOrder = 0;
   int RootCount = 0;
   OdeRootFunction G;
