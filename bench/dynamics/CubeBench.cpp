@@ -16,10 +16,11 @@
 //
 // Run: oce_cube_bench [--method=adams|bdf|rk5|bdf-krylov] [--tol=1e-6]
 //                     [--order=q] [--stiff] [--seconds=5] [--budget=120]
-//                     [n ...]
+//                     [--preconditioner] [n ...]
 // (default n: 8 12; --order caps the order of Adams or BDF, 0 = CVODE's).
 // --budget stops a run after that many wall seconds and reports the rate
-// over the frames done.
+// over the frames done. --preconditioner: BDFKrylov's GMRES preconditioned
+// by the lattice's Newton matrix (InverseDynamics::setPreconditioning).
 //
 //===----------------------------------------------------------------------===//
 
@@ -41,6 +42,7 @@ struct Result {
   double StepsPerSecond = 0, StepsPerCpuSecond = 0, Simulated = 0, Wall = 0;
   double MaxNail = 0, MaxRise = 0, MinDrop = 0;
   long Evaluations = 0, Steps = 0, Krylov = 0, KrylovFails = 0;
+  long PrecSetups = 0, PrecSolves = 0;
   bool Finite = true, Finished = true;
   std::string Failure;
 };
@@ -48,7 +50,7 @@ struct Result {
 struct OverBudget {};
 
 Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
-           bool Stiff, double Budget, int Order) {
+           bool Stiff, double Budget, int Order, bool Precondition) {
   const double K = (Stiff ? 10.0 : 1.0) * 1000.0 * 3.0 / (N - 1);
   const double G = 9.81, Mass = 1.0, Edge = 1.0;
   oce::ID_FBody Cube(Mass, oce::Vector3(0, 0, -Edge),
@@ -59,6 +61,7 @@ Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
   oce::ID_Point Corner(oce::Vector3(0, 0, 0), Cube);
   oce::InverseDynamics System;
   System.setIntegrator(Method, Tolerance, Order);
+  System.setPreconditioning(Precondition);
   System.add_body(Cube);
   System.PointToNail(Nail, Corner);
   const double E0 = System.energy();
@@ -101,6 +104,8 @@ Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
   R.Steps = St.Integrator.Steps;
   R.Krylov = St.Integrator.LinearIterations;
   R.KrylovFails = St.Integrator.LinearConvergenceFailures;
+  R.PrecSetups = St.Integrator.PreconditionerEvaluations;
+  R.PrecSolves = St.Integrator.PreconditionerSolves;
   return R;
 }
 
@@ -123,7 +128,7 @@ int main(int Argc, char **Argv) {
   std::vector<int> Sizes;
   double Tolerance = 1e-6, Seconds = 5.0, Budget = 120.0;
   int Order = 0;
-  bool Stiff = false;
+  bool Stiff = false, Precondition = false;
   oce::OdeMethod Method = oce::OdeMethod::Adams;
   for (int I = 1; I < Argc; ++I) {
     std::string A = Argv[I];
@@ -139,21 +144,27 @@ int main(int Argc, char **Argv) {
       Order = std::atoi(A.c_str() + 8);
     else if (A == "--stiff")
       Stiff = true;
+    else if (A == "--preconditioner")
+      Precondition = true;
     else
       Sizes.push_back(std::atoi(A.c_str()));
   }
   if (Sizes.empty())
     Sizes = {8, 12};
   std::printf("method %s, tolerance %g, max order %d, %s springs, %g s of "
-              "frames\n",
+              "frames%s\n",
               oce::methodName(Method), Tolerance, Order,
-              Stiff ? "10x stiff" : "base", Seconds);
+              Stiff ? "10x stiff" : "base", Seconds,
+              Method == oce::OdeMethod::BDFKrylov
+                  ? (Precondition ? ", preconditioned" : ", no preconditioner")
+                  : "");
   std::printf("%4s %9s %9s %9s %10s %10s %11s %10s %11s %11s  %s\n", "n", "k",
               "steps/s", "(CPU)", "simulated", "ODE steps", "evaluations",
               "max nail", "max dE/mgL", "min dE/mgL", "stable");
   for (int N : Sizes) {
     const double K = (Stiff ? 10.0 : 1.0) * 1000.0 * 3.0 / (N - 1);
-    Result R = run(N, Seconds, Tolerance, Method, Stiff, Budget, Order);
+    Result R =
+        run(N, Seconds, Tolerance, Method, Stiff, Budget, Order, Precondition);
     bool Stable = R.Finished && R.Finite && R.MaxRise <= 0.01;
     std::printf("%4d %9.2f %9.0f %9.0f %9.3fs %10ld %11ld %10.1e %11.2e "
                 "%11.2e  %s",
@@ -161,8 +172,9 @@ int main(int Argc, char **Argv) {
                 R.Steps, R.Evaluations, R.MaxNail, R.MaxRise, R.MinDrop,
                 Stable ? "yes" : (R.Finished ? "no" : "did not finish"));
     if (Method == oce::OdeMethod::BDFKrylov)
-      std::printf(" [GMRES iterations %ld, failures %ld]", R.Krylov,
-                  R.KrylovFails);
+      std::printf(" [GMRES iterations %ld, failures %ld; preconditioner "
+                  "evaluations %ld, solves %ld]",
+                  R.Krylov, R.KrylovFails, R.PrecSetups, R.PrecSolves);
     if (!R.Failure.empty())
       std::printf(" (%s)", R.Failure.c_str());
     std::printf("\n");

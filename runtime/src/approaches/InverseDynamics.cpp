@@ -119,6 +119,11 @@ void InverseDynamics::setIntegrator(OdeMethod M, double Tol, int Order) {
   Ode.reset();
 }
 
+void InverseDynamics::setPreconditioning(bool On) {
+  Preconditioning = On;
+  Ode.reset();
+}
+
 void InverseDynamics::warn(const std::string &Message) {
   Warnings.push_back(Message);
   if (WarningHook)
@@ -388,6 +393,24 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
     Bodies[I]->derivative(DY.data() + Offsets[I]);
 }
 
+bool InverseDynamics::setupPreconditioner(
+    const Eigen::Ref<const Eigen::VectorXd> &Y, bool JacobianOk, double Gamma) {
+  for (std::size_t I = 0; I < Bodies.size(); ++I)
+    Bodies[I]->readState(Y.data() + Offsets[I]);
+  bool Evaluated = false;
+  for (ID_Body *B : Bodies)
+    Evaluated = B->preconditionerSetup(Gamma, !JacobianOk) || Evaluated;
+  return Evaluated;
+}
+
+void InverseDynamics::solvePreconditioner(
+    const Eigen::Ref<const Eigen::VectorXd> &R,
+    Eigen::Ref<Eigen::VectorXd> Z) const {
+  for (std::size_t I = 0; I < Bodies.size(); ++I)
+    Bodies[I]->preconditionerSolve(R.data() + Offsets[I],
+                                   Z.data() + Offsets[I]);
+}
+
 void InverseDynamics::simulate(double T0, double T1, double Dt,
                                FrameFunction Frame) {
   if (!std::isfinite(T0) || !std::isfinite(T1) || T1 < T0 || !(Dt > 0))
@@ -411,6 +434,18 @@ void InverseDynamics::simulate(double T0, double T1, double Dt,
         Tolerance);
     if (MaxOrder > 0)
       Ode->setMaxOrder(MaxOrder);
+    if (Method == OdeMethod::BDFKrylov && Preconditioning) {
+      OdePreconditioner Pre;
+      Pre.Setup = [this](double, const Eigen::Ref<const Eigen::VectorXd> &Y,
+                         bool JacobianOk, double Gamma) {
+        return setupPreconditioner(Y, JacobianOk, Gamma);
+      };
+      Pre.Solve = [this](double, const Eigen::Ref<const Eigen::VectorXd> &,
+                         const Eigen::Ref<const Eigen::VectorXd> &R,
+                         Eigen::Ref<Eigen::VectorXd> Z,
+                         double) { solvePreconditioner(R, Z); };
+      Ode->setPreconditioner(std::move(Pre));
+    }
     Now = T0;
   }
   const FrameTimes Frames(T0, T1, Dt);

@@ -2,6 +2,11 @@
 
 #include "oce/mathspec/FlexibleBody.h"
 
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -184,6 +189,192 @@ Eigen::Matrix3d ID_FlexibleBody::mobility(const ID_Point &A,
 void ID_FlexibleBody::applyForce(const ID_Point &Pt, const Vector3 &Force) {
   for (auto [N, Wt] : Pt.Weights)
     F[N] += Wt * Force;
+}
+
+namespace {
+/// Up to this many points the preconditioner factorises S completely.
+constexpr int CompleteUpTo = 125;
+} // namespace
+
+struct ID_FlexibleBody::Newton {
+  /// Each joined spring's dF_A/dx_B (3 x 3, symmetric), and its damping's
+  /// dF_A/dp_B.
+  std::vector<Eigen::Matrix3d> K, C;
+  bool Evaluated = false;
+  double Gamma = 0;
+  /// Where node n's three unknowns are in S: 3 Pos[n] (a fill-reducing
+  /// order of the nodes, so that S is assembled already permuted).
+  std::vector<int> Pos;
+  /// S's upper triangle, and where each node's diagonal block (6 entries,
+  /// row by row) and each spring's off-diagonal block (9) live in it.
+  Eigen::SparseMatrix<double> S;
+  std::vector<double *> Diagonal, OffDiagonal;
+  /// Small lattices: S's Cholesky factor; larger ones: its incomplete
+  /// Cholesky factor (no fill, after Eigen's diagonal scaling), a quarter
+  /// of the cost to factor and to apply on 8^3 points for a few more GMRES
+  /// iterations.
+  bool Complete = false;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Upper,
+                       Eigen::NaturalOrdering<int>>
+      LLT;
+  Eigen::IncompleteCholesky<double, Eigen::Upper, Eigen::NaturalOrdering<int>>
+      IC;
+  mutable Eigen::VectorXd Kr, Rhs, Zp; ///< scratch of Solve
+};
+
+ID_FlexibleBody::NewtonCache::NewtonCache() = default;
+ID_FlexibleBody::NewtonCache::NewtonCache(const NewtonCache &) {}
+ID_FlexibleBody::NewtonCache &
+ID_FlexibleBody::NewtonCache::operator=(const NewtonCache &) {
+  Ptr.reset();
+  return *this;
+}
+ID_FlexibleBody::NewtonCache::~NewtonCache() = default;
+
+bool ID_FlexibleBody::preconditionerSetup(double Gamma, bool Reevaluate) {
+  const int N = nodeCount();
+  if (!Solver.Ptr) {
+    auto Nw = std::make_unique<Newton>();
+    // The nodes' order: AMD on the lattice's graph.
+    std::vector<Eigen::Triplet<double>> T;
+    for (int I = 0; I < N; ++I)
+      T.emplace_back(I, I, 1.0);
+    for (const F_Spring &Sp : Joined) {
+      T.emplace_back(Sp.A, Sp.B, 1.0);
+      T.emplace_back(Sp.B, Sp.A, 1.0);
+    }
+    Eigen::SparseMatrix<double> G(N, N);
+    G.setFromTriplets(T.begin(), T.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Inverse;
+    Eigen::AMDOrdering<int>()(G, Inverse);
+    Nw->Pos.resize(N);
+    for (int K = 0; K < N; ++K)
+      Nw->Pos[Inverse.size() == N ? Inverse.indices()[K] : K] = K;
+    // S's pattern: node blocks and spring blocks, the upper triangle.
+    T.clear();
+    auto Upper = [&T](int RowNode, int ColNode, bool Diagonal) {
+      for (int R = 0; R < 3; ++R)
+        for (int Q = Diagonal ? R : 0; Q < 3; ++Q)
+          T.emplace_back(3 * RowNode + R, 3 * ColNode + Q, 1.0);
+    };
+    for (int I = 0; I < N; ++I)
+      Upper(Nw->Pos[I], Nw->Pos[I], true);
+    for (const F_Spring &Sp : Joined)
+      Upper(std::min(Nw->Pos[Sp.A], Nw->Pos[Sp.B]),
+            std::max(Nw->Pos[Sp.A], Nw->Pos[Sp.B]), false);
+    Nw->S.resize(3 * N, 3 * N);
+    Nw->S.setFromTriplets(T.begin(), T.end());
+    Nw->S.makeCompressed();
+    for (int I = 0; I < N; ++I)
+      for (int R = 0; R < 3; ++R)
+        for (int Q = R; Q < 3; ++Q)
+          Nw->Diagonal.push_back(
+              &Nw->S.coeffRef(3 * Nw->Pos[I] + R, 3 * Nw->Pos[I] + Q));
+    for (const F_Spring &Sp : Joined) {
+      const int Lo = std::min(Nw->Pos[Sp.A], Nw->Pos[Sp.B]),
+                Hi = std::max(Nw->Pos[Sp.A], Nw->Pos[Sp.B]);
+      for (int R = 0; R < 3; ++R)
+        for (int Q = 0; Q < 3; ++Q)
+          Nw->OffDiagonal.push_back(&Nw->S.coeffRef(3 * Lo + R, 3 * Hi + Q));
+    }
+    Nw->Complete = N <= CompleteUpTo;
+    if (Nw->Complete)
+      Nw->LLT.analyzePattern(Nw->S);
+    else
+      Nw->IC.analyzePattern(Nw->S);
+    Nw->K.resize(Joined.size());
+    Nw->C.resize(Joined.size());
+    Nw->Kr.resize(3 * N);
+    Nw->Rhs.resize(3 * N);
+    Nw->Zp.resize(3 * N);
+    Solver.Ptr = std::move(Nw);
+  }
+  Newton &Nw = *Solver.Ptr;
+  const bool Evaluate = Reevaluate || !Nw.Evaluated;
+  if (Evaluate) {
+    const double InvM = 1.0 / NodeMass;
+    for (std::size_t I = 0; I < Joined.size(); ++I) {
+      const F_Spring &Sp = Joined[I];
+      const Eigen::Vector3d D = X[Sp.B].eigen() - X[Sp.A].eigen();
+      const double L = D.norm();
+      if (!(L > 0)) {
+        Nw.K[I] = Sp.K * Eigen::Matrix3d::Identity();
+        Nw.C[I].setZero();
+        continue;
+      }
+      const Eigen::Vector3d U = D / L;
+      const Eigen::Matrix3d UU = U * U.transpose();
+      // A compressed spring's (T / l)(I - u u^T) is negative: left out, it
+      // keeps S positive definite (a preconditioner need not be exact).
+      const double Tension = std::max(0.0, Sp.K * (L - Sp.RestLength));
+      Nw.K[I] = Sp.K * UU + (Tension / L) * (Eigen::Matrix3d::Identity() - UU);
+      Nw.C[I] = (Sp.Damping * InvM) * UU;
+    }
+    Nw.Evaluated = true;
+  }
+  Nw.Gamma = Gamma;
+  // S = I + Gamma L_C + Gamma^2 / m L_K.
+  std::fill(Nw.S.valuePtr(), Nw.S.valuePtr() + Nw.S.nonZeros(), 0.0);
+  const double G2M = Gamma * Gamma / NodeMass;
+  for (int I = 0; I < nodeCount(); ++I) {
+    *Nw.Diagonal[6 * I] = 1.0;
+    *Nw.Diagonal[6 * I + 3] = 1.0;
+    *Nw.Diagonal[6 * I + 5] = 1.0;
+  }
+  for (std::size_t I = 0; I < Joined.size(); ++I) {
+    const Eigen::Matrix3d W = G2M * Nw.K[I] + Gamma * Nw.C[I];
+    for (int End : {Joined[I].A, Joined[I].B})
+      for (int R = 0, K = 0; R < 3; ++R)
+        for (int Q = R; Q < 3; ++Q, ++K)
+          *Nw.Diagonal[6 * End + K] += W(R, Q);
+    for (int R = 0, K = 0; R < 3; ++R)
+      for (int Q = 0; Q < 3; ++Q, ++K)
+        *Nw.OffDiagonal[9 * I + K] -= W(R, Q);
+  }
+  Eigen::ComputationInfo Info;
+  if (Nw.Complete) {
+    Nw.LLT.factorize(Nw.S);
+    Info = Nw.LLT.info();
+  } else {
+    Nw.IC.factorize(Nw.S);
+    Info = Nw.IC.info();
+  }
+  if (Info != Eigen::Success)
+    throw Error(describe() + ": the preconditioner's matrix is not positive "
+                             "definite");
+  return Evaluate;
+}
+
+void ID_FlexibleBody::preconditionerSolve(const double *R, double *Z) const {
+  if (!Solver.Ptr)
+    throw Error(describe() + ": preconditionerSolve before its Setup");
+  const Newton &Nw = *Solver.Ptr;
+  const int N = nodeCount();
+  // K r_x, K = dF/dx: each spring pulls its ends by K_s (r_xB - r_xA).
+  Nw.Kr.setZero();
+  for (std::size_t I = 0; I < Joined.size(); ++I) {
+    const int A = Joined[I].A, B = Joined[I].B;
+    const Eigen::Vector3d F =
+        Nw.K[I] * (Eigen::Map<const Eigen::Vector3d>(R + 6 * B) -
+                   Eigen::Map<const Eigen::Vector3d>(R + 6 * A));
+    Nw.Kr.segment<3>(3 * A) += F;
+    Nw.Kr.segment<3>(3 * B) -= F;
+  }
+  for (int I = 0; I < N; ++I)
+    Nw.Rhs.segment<3>(3 * Nw.Pos[I]) =
+        Eigen::Map<const Eigen::Vector3d>(R + 6 * I + 3) +
+        Nw.Gamma * Nw.Kr.segment<3>(3 * I);
+  if (Nw.Complete)
+    Nw.Zp = Nw.LLT.solve(Nw.Rhs);
+  else
+    Nw.Zp = Nw.IC.solve(Nw.Rhs);
+  const double GM = Nw.Gamma / NodeMass;
+  for (int I = 0; I < N; ++I) {
+    const Eigen::Vector3d Zp = Nw.Zp.segment<3>(3 * Nw.Pos[I]);
+    Eigen::Map<Eigen::Vector3d>(Z + 6 * I) =
+        Eigen::Map<const Eigen::Vector3d>(R + 6 * I) + GM * Zp;
+    Eigen::Map<Eigen::Vector3d>(Z + 6 * I + 3) = Zp;
+  }
 }
 
 double ID_FlexibleBody::kineticEnergy() const {

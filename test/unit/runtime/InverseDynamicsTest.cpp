@@ -337,6 +337,123 @@ TEST(InverseDynamics, StiffLatticeNeedsAnImplicitIntegrator) {
       oce::Error);
 }
 
+TEST(InverseDynamics, FlexibleBodyPreconditionerInvertsItsNewtonMatrix) {
+  // A damped 4 x 3 x 3 lattice stretched by 10 % (every spring in tension)
+  // and at rest: there the preconditioner's matrix is exactly
+  // I - gamma J, J the Jacobian of the body's derivative, here by central
+  // differences. Then moving and compressed: still close to it.
+  oce::ID_FBody Cube(2.0, Vector3(0, 0, 0), Vector3(1.0, 0.8, 0.6), 4, 3, 3,
+                     250.0, 0.7);
+  const int N = Cube.stateSize();
+  std::vector<double> Y(N);
+  Cube.writeState(Y.data());
+  for (int I = 0; I < N; I += 6)
+    for (int A = 0; A < 3; ++A)
+      Y[I + A] *= 1.1;
+  auto Jacobian = [&Cube, N](std::vector<double> At) {
+    Eigen::MatrixXd J(N, N);
+    std::vector<double> Up(N), Down(N);
+    for (int C = 0; C < N; ++C) {
+      const double H = 1e-6, Y0 = At[C];
+      At[C] = Y0 + H;
+      Cube.readState(At.data());
+      Cube.computeExternalForces(0.0);
+      Cube.derivative(Up.data());
+      At[C] = Y0 - H;
+      Cube.readState(At.data());
+      Cube.computeExternalForces(0.0);
+      Cube.derivative(Down.data());
+      At[C] = Y0;
+      for (int R = 0; R < N; ++R)
+        J(R, C) = (Up[R] - Down[R]) / (2 * H);
+    }
+    Cube.readState(At.data());
+    return J;
+  };
+  auto Error = [&](const std::vector<double> &At, double Gamma) {
+    const Eigen::MatrixXd M =
+        Eigen::MatrixXd::Identity(N, N) - Gamma * Jacobian(At);
+    EXPECT_TRUE(Cube.preconditionerSetup(Gamma, true));
+    EXPECT_FALSE(Cube.preconditionerSetup(Gamma, false)); // J kept
+    double Worst = 0;
+    Eigen::VectorXd V(N), Z(N);
+    for (int K = 0; K < 4; ++K) {
+      for (int I = 0; I < N; ++I)
+        V[I] = std::sin(1.3 * I + 0.7 * K);
+      const Eigen::VectorXd R = M * V;
+      Cube.preconditionerSolve(R.data(), Z.data());
+      Worst = std::max(Worst, (Z - V).norm() / V.norm());
+    }
+    return Worst;
+  };
+  // gamma about 2/3 h at h = 1 ms and 10 ms.
+  EXPECT_LT(Error(Y, 6.7e-4), 1e-6);
+  EXPECT_LT(Error(Y, 6.7e-3), 1e-6);
+  oce::ID_FBody Fresh(2.0, Vector3(0, 0, 0), Vector3(1.0, 0.8, 0.6), 4, 3, 3,
+                      250.0, 0.7);
+  Fresh.writeState(Y.data());
+  for (int I = 0; I < N; ++I)
+    Y[I] += (I % 6 < 3 ? 0.03 : 0.01) * std::sin(1.7 * I);
+  // Left out there: a compressed spring's negative (T / l)(I - u u^T) and
+  // the dampers' turning with the springs.
+  EXPECT_LT(Error(Y, 6.7e-4), 0.1);
+  // A rigid body's default: z = r.
+  oce::ID_Sphere Ball(1.0, 0.1, Vector3(0, 0, 0));
+  EXPECT_FALSE(Ball.preconditionerSetup(1e-3, false));
+  double R[13], Z[13];
+  for (int I = 0; I < 13; ++I)
+    R[I] = I;
+  Ball.preconditionerSolve(R, Z);
+  for (int I = 0; I < 13; ++I)
+    EXPECT_EQ(Z[I], R[I]);
+}
+
+TEST(InverseDynamics, PreconditionedLatticeAgreesWithTheUnpreconditioned) {
+  // A 5^3 cube hanging from a nail, scene S2's springs, BDFKrylov of order
+  // 2: with the lattice's Newton matrix as preconditioner GMRES converges
+  // in far fewer iterations, and the motion is the same.
+  auto Run = [](bool Precondition, std::vector<Vector3> &Nodes) {
+    oce::ID_FBody Cube(1.0, Vector3(0, 0, -1), Vector3(1, 1, 0), 5, 5, 5,
+                       3000.0 / 4);
+    oce::Field_Force Gravity(Vector3(0, 0, -G));
+    Cube.add_force(Gravity);
+    oce::ID_Nail Pin(Vector3(0, 0, 0));
+    oce::ID_Point Corner(Vector3(0, 0, 0), Cube);
+    oce::InverseDynamics System;
+    System.setIntegrator(oce::OdeMethod::BDFKrylov, 1e-6, 2);
+    EXPECT_FALSE(System.preconditioning());
+    System.setPreconditioning(Precondition);
+    System.add_body(Cube);
+    System.PointToNail(Pin, Corner);
+    const double E0 = System.energy();
+    double Rise = 0;
+    System.simulate(0.0, 0.5, 1e-3, [&](double) {
+      Rise = std::max(Rise, (System.energy() - E0) / (1.0 * G * 1.0));
+    });
+    EXPECT_LT(Rise, 1e-5);
+    // Held to about the tolerance times the root of the state's size (750):
+    // the error test is a root mean square, and the preconditioned steps
+    // are long enough for it to matter.
+    EXPECT_LT(distance(Corner.world(), Pin.position()), 3e-5);
+    Nodes.clear();
+    for (int I = 0; I < Cube.nodeCount(); ++I)
+      Nodes.push_back(Cube.nodePosition(I));
+    return System.statistics().Integrator;
+  };
+  std::vector<Vector3> Plain, Preconditioned;
+  oce::OdeStatistics Without = Run(false, Plain);
+  oce::OdeStatistics With = Run(true, Preconditioned);
+  EXPECT_EQ(Without.PreconditionerSolves, 0);
+  EXPECT_GT(With.PreconditionerEvaluations, 0);
+  EXPECT_GT(With.PreconditionerSolves, 0);
+  EXPECT_LT(With.LinearIterations, Without.LinearIterations / 2)
+      << With.LinearIterations << " against " << Without.LinearIterations;
+  double Worst = 0;
+  for (std::size_t I = 0; I < Plain.size(); ++I)
+    Worst = std::max(Worst, distance(Plain[I], Preconditioned[I]));
+  EXPECT_LT(Worst, 1e-4); // m, of a cube that swung about 0.5 m
+}
+
 TEST(InverseDynamics, RigidAndFlexibleBodiesMix) {
   // Thesis fig. 8.3: a cylinder pendulum nailed at one end, a flexible
   // cube hanging from its free end.

@@ -80,6 +80,14 @@ public:
   /// the method's own limit by default; see docs/dynamics.md for which to
   /// choose for flexible bodies).
   void setIntegrator(OdeMethod M, double Tolerance, int MaxOrder = 0);
+  /// BDFKrylov: precondition GMRES with the bodies' own Newton matrices
+  /// (a flexible body's springs; see ID_Body::preconditionerSetup). Off by
+  /// default. The constraints are left to GMRES. On a lattice it takes
+  /// steps several times longer (held by the tolerance, not by GMRES), so
+  /// the constraints are kept only to about the tolerance times the root
+  /// of the state's size (docs/dynamics.md).
+  void setPreconditioning(bool On);
+  bool preconditioning() const { return Preconditioning; }
 
   const std::vector<ID_Body *> &bodies() const { return Bodies; }
   const std::vector<ID_Constraint *> &constraints() const {
@@ -107,6 +115,10 @@ private:
   void prepare();
   void readState(const Eigen::VectorXd &Y) const;
   void evaluate(double T, const Eigen::VectorXd &Y, Eigen::VectorXd &DY);
+  bool setupPreconditioner(const Eigen::Ref<const Eigen::VectorXd> &Y,
+                           bool JacobianOk, double Gamma);
+  void solvePreconditioner(const Eigen::Ref<const Eigen::VectorXd> &R,
+                           Eigen::Ref<Eigen::VectorXd> Z) const;
   void warn(const std::string &Message);
 
   std::vector<ID_Body *> Bodies;
@@ -117,6 +129,7 @@ private:
   OdeMethod Method = OdeMethod::Adams;
   double Tolerance = 1e-9;
   int MaxOrder = 0;
+  bool Preconditioning = false;
   double Now = 0.0;
   bool Started = false;
   std::unique_ptr<GenericOde> Ode;

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <utility>
@@ -134,6 +135,22 @@ public:
   virtual Eigen::Matrix3d mobility(const ID_Point &A,
                                    const ID_Point &B) const = 0;
   virtual void applyForce(const ID_Point &P, const Vector3 &F) = 0;
+
+  /// Preconditioning an implicit integrator's Newton systems
+  /// (I - Gamma J) z = r on the body's piece of the state, J the Jacobian
+  /// of derivative() under the body's own internal forces (a lattice's
+  /// springs) in the state last read. Setup prepares the solve for Gamma,
+  /// re-evaluating J if Reevaluate (else J may be kept from the last call)
+  /// and returns whether it did; Solve writes z ~ (I - Gamma J)^-1 r, sized
+  /// stateSize(). The default, for bodies with nothing worth it, is z = r.
+  virtual bool preconditionerSetup(double Gamma, bool Reevaluate) {
+    (void)Gamma;
+    (void)Reevaluate;
+    return false;
+  }
+  virtual void preconditionerSolve(const double *R, double *Z) const {
+    std::copy(R, R + stateSize(), Z);
+  }
 
   virtual double kineticEnergy() const = 0;
   /// The potential energy in the body's fields, -m g . x summed.

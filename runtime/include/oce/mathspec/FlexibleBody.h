@@ -21,6 +21,7 @@
 #include "oce/mathspec/Body.h"
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace oce {
@@ -69,6 +70,18 @@ public:
   Eigen::Matrix3d mobility(const ID_Point &A, const ID_Point &B) const override;
   void applyForce(const ID_Point &Pt, const Vector3 &F) override;
 
+  /// The Newton matrix of the lattice: with x' = p / m and p' = F(x, p),
+  /// (I - Gamma J) z = r reduces to the 3n x 3n symmetric positive definite
+  ///   (I + Gamma L_C + Gamma^2 / m L_K) z_p = r_p + Gamma (dF/dx) r_x,
+  ///   z_x = r_x + Gamma / m z_p,
+  /// L_K and L_C the springs' stiffness (k u u^T, plus the tension's
+  /// (T / l)(I - u u^T) when stretched) and damping (c / m u u^T) assembled
+  /// over the lattice, in a fill-reducing order of the points found once.
+  /// Factorised by a sparse Cholesky up to 125 points (then Solve is exact
+  /// for this J), by an incomplete one (no fill) beyond.
+  bool preconditionerSetup(double Gamma, bool Reevaluate) override;
+  void preconditionerSolve(const double *R, double *Z) const override;
+
   double kineticEnergy() const override;
   /// Field and spring energy.
   double potentialEnergy() const override;
@@ -88,6 +101,17 @@ private:
   int Nu, Nv, Nw;
   std::vector<Vector3> X, P, F;
   std::vector<F_Spring> Springs, Joined;
+  /// The preconditioner's matrices (src/), made at its first Setup; a copy
+  /// of the body starts without them.
+  struct Newton;
+  struct NewtonCache {
+    std::unique_ptr<Newton> Ptr;
+    NewtonCache();
+    NewtonCache(const NewtonCache &);
+    NewtonCache &operator=(const NewtonCache &);
+    ~NewtonCache();
+  };
+  NewtonCache Solver;
 };
 
 /// The thesis's flexible box between two corners (rest shape), with
