@@ -37,11 +37,11 @@ struct Parameter {
   bool IsPoint = false;
 };
 
-class Lowerer : SignificantTokens {
+class Lowerer : ConstructLowerer {
 public:
   Lowerer(const SourceFile &File, llvm::ArrayRef<Token> Tokens, Rewriter &Edits,
           DiagnosticSink &Diags)
-      : SignificantTokens(File, Tokens), Edits(Edits), Diags(Diags) {}
+      : ConstructLowerer(File, Tokens, Edits, Diags) {}
 
   void run() {
     bool Declarations = !declaresWord("constraint");
@@ -60,23 +60,11 @@ public:
         P = Last;
       }
     }
-    if (Lowered && !includesHeader(ConstraintHeader))
-      Edits.insert(File.hasByteOrderMark() ? 3 : 0,
-                   std::string("#include <") + ConstraintHeader + ">\n");
+    if (Lowered)
+      includeFirst(ConstraintHeader);
   }
 
 private:
-  void report(DiagID ID, unsigned Offset, llvm::ArrayRef<std::string> Args) {
-    Diags.report(ID, &File, Offset, Args);
-  }
-  void replace(unsigned Begin, unsigned Length, std::string With) {
-    if (!Edits.replace(Begin, Length, std::move(With)))
-      EditFailed = true;
-  }
-  void insert(unsigned At, std::string With) {
-    replace(At, 0, std::move(With));
-  }
-
   /// The body { ... } opened at \p LB, checked for balance and for
   /// directives between its items; None after reporting unbalanced
   /// brackets (nothing after them can be read), \p Ok false after a
@@ -444,10 +432,6 @@ private:
       insert(begin(Semi), ")");
     }
   }
-
-  Rewriter &Edits;
-  DiagnosticSink &Diags;
-  bool EditFailed = false;
 };
 
 } // namespace

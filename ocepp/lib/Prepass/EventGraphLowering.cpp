@@ -99,13 +99,13 @@ struct Parameter {
   bool HasDefault = false;
 };
 
-class Lowerer : SignificantTokens {
+class Lowerer : ConstructLowerer {
 public:
   Lowerer(const SourceFile &File, llvm::ArrayRef<Token> Tokens, Rewriter &Edits,
           DiagnosticSink &Diags, std::vector<EventGraphDecl> &Graphs,
           std::vector<GuardComparison> &Comparisons)
-      : SignificantTokens(File, Tokens), Edits(Edits), Diags(Diags),
-        Graphs(Graphs), Comparisons(Comparisons) {}
+      : ConstructLowerer(File, Tokens, Edits, Diags), Graphs(Graphs),
+        Comparisons(Comparisons) {}
 
   void run() {
     if (declaresWord("eventgraph"))
@@ -120,26 +120,11 @@ public:
         P = Last;
       }
     }
-    if (Lowered && !includesHeader(EventGraphHeader))
-      Edits.insert(File.hasByteOrderMark() ? 3 : 0,
-                   std::string("#include <") + EventGraphHeader + ">\n");
+    if (Lowered)
+      includeFirst(EventGraphHeader);
   }
 
 private:
-  void report(DiagID ID, unsigned Offset, llvm::ArrayRef<std::string> Args) {
-    Diags.report(ID, &File, Offset, Args);
-  }
-
-  /// The edits of the graph being lowered; one the Rewriter refuses (it
-  /// would overlap another) is remembered, never silently lost.
-  void replace(unsigned Begin, unsigned Length, std::string With) {
-    if (!Edits.replace(Begin, Length, std::move(With)))
-      EditFailed = true;
-  }
-  void insert(unsigned At, std::string With) {
-    replace(At, 0, std::move(With));
-  }
-
   //===--- The graph ---------------------------------------------------===//
 
   /// Lowers the eventgraph whose keyword is at \p P; returns the position
@@ -1048,11 +1033,8 @@ private:
     }
   }
 
-  Rewriter &Edits;
-  DiagnosticSink &Diags;
   std::vector<EventGraphDecl> &Graphs;
   std::vector<GuardComparison> &Comparisons;
-  bool EditFailed = false;
 };
 
 } // namespace

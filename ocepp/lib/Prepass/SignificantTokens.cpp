@@ -1,7 +1,9 @@
 //===- SignificantTokens.cpp - Tokens as a construct's lowering reads them ===//
 
 #include "ocepp/Prepass/SignificantTokens.h"
+#include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Basic/SourceFile.h"
+#include "ocepp/Prepass/Rewriter.h"
 #include "ocepp/Prepass/Scopes.h"
 
 namespace ocepp {
@@ -180,6 +182,23 @@ bool SignificantTokens::includesHeader(llvm::StringRef Header) const {
       return true;
   }
   return false;
+}
+
+void ConstructLowerer::report(DiagID ID, unsigned Offset,
+                              llvm::ArrayRef<std::string> Args) {
+  Diags.report(ID, &File, Offset, Args);
+}
+
+void ConstructLowerer::replace(unsigned Begin, unsigned Length,
+                               std::string With) {
+  if (!Edits.replace(Begin, Length, std::move(With)))
+    EditFailed = true;
+}
+
+void ConstructLowerer::includeFirst(llvm::StringRef Header) {
+  if (!includesHeader(Header))
+    Edits.insert(File.hasByteOrderMark() ? 3 : 0,
+                 "#include <" + Header.str() + ">\n");
 }
 
 } // namespace ocepp

@@ -10,6 +10,7 @@
 #ifndef OCEPP_PREPASS_SIGNIFICANTTOKENS_H
 #define OCEPP_PREPASS_SIGNIFICANTTOKENS_H
 
+#include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Prepass/Token.h"
 
 #include "llvm/ADT/ArrayRef.h"
@@ -21,6 +22,7 @@
 
 namespace ocepp {
 
+class Rewriter;
 class SourceFile;
 
 /// \p S as the body of a C string literal.
@@ -95,6 +97,28 @@ protected:
   llvm::StringRef Text;
   llvm::ArrayRef<Token> Tokens;
   std::vector<unsigned> Sig; ///< the significant tokens' indices
+};
+
+/// What a construct's lowering needs besides the tokens: its reports and
+/// its edits. An edit the Rewriter refuses (it would overlap another) is
+/// remembered in EditFailed, never silently lost.
+class ConstructLowerer : protected SignificantTokens {
+protected:
+  ConstructLowerer(const SourceFile &File, llvm::ArrayRef<Token> Tokens,
+                   Rewriter &Edits, DiagnosticSink &Diags)
+      : SignificantTokens(File, Tokens), Edits(Edits), Diags(Diags) {}
+
+  void report(DiagID ID, unsigned Offset, llvm::ArrayRef<std::string> Args);
+  void replace(unsigned Begin, unsigned Length, std::string With);
+  void insert(unsigned At, std::string With) {
+    replace(At, 0, std::move(With));
+  }
+  /// '#include <Header>' as the file's first line, unless it includes it.
+  void includeFirst(llvm::StringRef Header);
+
+  Rewriter &Edits;
+  DiagnosticSink &Diags;
+  bool EditFailed = false;
 };
 
 } // namespace ocepp
