@@ -26,6 +26,7 @@ add_library(oce_runtime
   src/mathspec/RigidBody.cpp
   src/numerical/Lapack.cpp
   src/numerical/Libraries.cpp
+  src/render/TimeSeries.cpp
   src/sequencing/Behavior.cpp
   src/sequencing/EventGraph.cpp
   src/sequencing/Subsystems.cpp

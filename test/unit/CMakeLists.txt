@@ -15,6 +15,7 @@ add_executable(oce_runtime_tests
   runtime/FrameTest.cpp
   runtime/OptPathTest.cpp
   runtime/StationRouteTest.cpp
+  runtime/TimeSeriesTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp

@@ -35,6 +35,7 @@
 #include "oce/mathspec/UserConstraint.h"
 #include "oce/numerical/Lapack.h"
 #include "oce/numerical/Libraries.h"
+#include "oce/render/TimeSeries.h"
 #include "oce/sequencing/Behavior.h"
 #include "oce/sequencing/Condition.h"
 #include "oce/sequencing/EventGraph.h"
