@@ -46,6 +46,9 @@ find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers)
 # LAPACK: banded LU (dgbtrf/dgbtrs), which Eigen does not provide.
 find_package(LAPACK REQUIRED)
+# Threads: the partitioning layer's thread pool (std::thread).
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
 find_package(GTest REQUIRED CONFIG)
 find_package(benchmark CONFIG)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

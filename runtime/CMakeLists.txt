@@ -20,6 +20,9 @@ add_library(oce_runtime
   src/mathspec/RigidBody.cpp
   src/numerical/Lapack.cpp
   src/numerical/Libraries.cpp
+  src/partitioning/IndependentSubsystems.cpp
+  src/partitioning/SequencedSubsystems.cpp
+  src/partitioning/ThreadPool.cpp
   src/sequencing/Behavior.cpp
   src/sequencing/EventGraph.cpp
   src/sequencing/Subsystems.cpp
@@ -50,7 +53,7 @@ target_link_libraries(oce_runtime PUBLIC
   SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
   SUNDIALS::sunlinsolspgmr_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
-  NLopt::nlopt Boost::headers LAPACK::LAPACK)
+  NLopt::nlopt Boost::headers LAPACK::LAPACK Threads::Threads)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)
 
 install(TARGETS oce_runtime EXPORT OCETargets

@@ -21,7 +21,8 @@ add_executable(oce_runtime_tests
   runtime/EventGraphTest.cpp
   runtime/GeneralizedFrameTest.cpp
   runtime/InverseDynamicsTest.cpp
-  runtime/SubsystemsTest.cpp)
+  runtime/SubsystemsTest.cpp
+  runtime/PartitioningTest.cpp)
 target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
 # NVectorKernelsTest checks a header private to the runtime's sources.
 target_include_directories(oce_runtime_tests PRIVATE
