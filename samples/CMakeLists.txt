@@ -8,6 +8,7 @@ add_subdirectory(rocket)
 add_subdirectory(rigid_assembly)
 add_subdirectory(flexible_cubes)
 add_subdirectory(pendulum_flexible)
+add_subdirectory(editor_layout)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.
