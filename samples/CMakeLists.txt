@@ -9,6 +9,7 @@ add_subdirectory(rigid_assembly)
 add_subdirectory(flexible_cubes)
 add_subdirectory(pendulum_flexible)
 add_subdirectory(editor_layout)
+add_subdirectory(airplane)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.
