@@ -89,3 +89,8 @@ endif()
 # runtime alone; figures and method in docs/dynamics.md.
 add_executable(oce_cube_bench dynamics/CubeBench.cpp)
 target_link_libraries(oce_cube_bench PRIVATE OCE::runtime)
+
+# Partitioning: K independent inverse-dynamics systems, sequentially and on
+# 1 and 2 threads; figures and method in docs/partitioning.md.
+add_executable(oce_partitioning_bench partitioning/IndependentBench.cpp)
+target_link_libraries(oce_partitioning_bench PRIVATE OCE::runtime)
