@@ -297,7 +297,9 @@ void InverseDynamics::simulate(double T0, double T1, double Dt,
   Eigen::VectorXd Current(S->State.size());
   for (std::size_t I = 0; I < Bodies.size(); ++I)
     Bodies[I]->writeState(Current.data() + Offsets[I]);
-  if (Current != S->Written)
+  // (Written is empty before the first frame: Eigen compares equal sizes
+  // only, and asserts on others when assertions are on.)
+  if (Current.size() != S->Written.size() || Current != S->Written)
     S->State = Current;
   if (!Ode || T0 != Now) {
     Ode = std::make_unique<GenericOde>(
