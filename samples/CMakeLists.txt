@@ -12,6 +12,8 @@ add_subdirectory(ik_robot3)
 add_subdirectory(double_pendulum)
 add_subdirectory(brachistochrone)
 add_subdirectory(obstacle_course)
+add_subdirectory(editor_layout)
+add_subdirectory(airplane)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.
