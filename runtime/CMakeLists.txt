@@ -29,6 +29,7 @@ add_library(oce_runtime
   src/partitioning/IndependentSubsystems.cpp
   src/partitioning/SequencedSubsystems.cpp
   src/partitioning/ThreadPool.cpp
+  src/render/ProgressBar.cpp
   src/render/TimeSeries.cpp
   src/sequencing/Behavior.cpp
   src/sequencing/EventGraph.cpp
