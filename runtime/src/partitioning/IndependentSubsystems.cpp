@@ -3,23 +3,8 @@
 #include "oce/partitioning/IndependentSubsystems.h"
 
 #include <cmath>
-#include <future>
 
 namespace oce {
-
-namespace {
-
-std::string messageOf(const std::exception_ptr &E) {
-  try {
-    std::rethrow_exception(E);
-  } catch (const std::exception &X) {
-    return X.what();
-  } catch (...) {
-    return "an exception that is not a std::exception";
-  }
-}
-
-} // namespace
 
 void IndependentSubsystems::addSolver(std::string Name, SolveFunction F) {
   if (Name.empty())
@@ -51,36 +36,9 @@ void IndependentSubsystems::run(double T0, double T1, double Dt,
                 "and a frame step Dt > 0, not [" +
                 std::to_string(T0) + ", " + std::to_string(T1) + "] by " +
                 std::to_string(Dt));
-  std::vector<std::exception_ptr> Thrown(Solvers.size());
-  if (!Pool || Pool->insideWorker()) {
-    for (std::size_t I = 0; I < Solvers.size(); ++I) {
-      try {
-        Solvers[I](T0, T1, Dt);
-      } catch (...) {
-        Thrown[I] = std::current_exception();
-      }
-    }
-  } else {
-    std::vector<std::future<void>> Done;
-    Done.reserve(Solvers.size());
-    try {
-      for (std::size_t I = 0; I < Solvers.size(); ++I)
-        Done.push_back(
-            Pool->submit([this, I, T0, T1, Dt] { Solvers[I](T0, T1, Dt); }));
-    } catch (...) {
-      for (std::future<void> &F : Done) // they use this object: let them end
-        F.wait();
-      throw;
-    }
-    // Wait for all of them, whichever failed: the composition comes after.
-    for (std::size_t I = 0; I < Done.size(); ++I) {
-      try {
-        Done[I].get();
-      } catch (...) {
-        Thrown[I] = std::current_exception();
-      }
-    }
-  }
+  std::vector<std::exception_ptr> Thrown =
+      runEach(Pool, Solvers.size(),
+              [this, T0, T1, Dt](std::size_t I) { Solvers[I](T0, T1, Dt); });
   std::vector<SubsystemError::Failure> Failures;
   for (std::size_t I = 0; I < Thrown.size(); ++I)
     if (Thrown[I])

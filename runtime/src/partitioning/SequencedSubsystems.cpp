@@ -2,9 +2,6 @@
 
 #include "oce/partitioning/SequencedSubsystems.h"
 
-#include <exception>
-#include <future>
-
 namespace oce {
 
 void SequencedSubsystems::addStage(std::string Name, StageFunction F) {
@@ -58,48 +55,17 @@ SequencedSubsystems::pipeline(const std::vector<const OCE_Object *> &In,
     for (std::size_t S = 0; S < K; ++S)
       if (W >= S && W - S < N)
         Wave.emplace_back(W - S, S);
-    std::vector<std::exception_ptr> Thrown(Wave.size());
-    if (!Pool) {
-      for (std::size_t J = 0; J < Wave.size(); ++J) {
-        try {
-          Step(Wave[J].first, Wave[J].second);
-        } catch (...) {
-          Thrown[J] = std::current_exception(); // the wave still finishes
-        }
-      }
-    } else {
-      std::vector<std::future<void>> Done;
-      try {
-        for (auto [I, S] : Wave)
-          Done.push_back(Pool->submit([&Step, I = I, S = S] { Step(I, S); }));
-      } catch (...) {
-        for (std::future<void> &F : Done) // they use this frame: let them end
-          F.wait();
-        throw;
-      }
-      for (std::size_t J = 0; J < Done.size(); ++J) {
-        try {
-          Done[J].get();
-        } catch (...) {
-          Thrown[J] = std::current_exception();
-        }
-      }
-    }
+    std::vector<std::exception_ptr> Thrown =
+        runEach(Pool, Wave.size(), [&Step, &Wave](std::size_t J) {
+          Step(Wave[J].first, Wave[J].second); // the wave still finishes
+        });
     std::vector<SubsystemError::Failure> Failures;
     for (std::size_t J = 0; J < Wave.size(); ++J) {
       if (!Thrown[J])
         continue;
-      std::string Message;
-      try {
-        std::rethrow_exception(Thrown[J]);
-      } catch (const std::exception &X) {
-        Message = X.what();
-      } catch (...) {
-        Message = "an exception that is not a std::exception";
-      }
       Failures.push_back({"stage '" + Names[Wave[J].second] + "' of input " +
                               std::to_string(Wave[J].first),
-                          Thrown[J], Message});
+                          Thrown[J], messageOf(Thrown[J])});
     }
     if (Failures.empty())
       continue;

@@ -62,4 +62,48 @@ void ThreadPool::work() {
   }
 }
 
+std::vector<std::exception_ptr>
+runEach(ThreadPool *Pool, std::size_t N,
+        const std::function<void(std::size_t)> &Job) {
+  std::vector<std::exception_ptr> Thrown(N);
+  if (!Pool || Pool->insideWorker()) {
+    for (std::size_t I = 0; I < N; ++I) {
+      try {
+        Job(I);
+      } catch (...) {
+        Thrown[I] = std::current_exception();
+      }
+    }
+    return Thrown;
+  }
+  std::vector<std::future<void>> Done;
+  Done.reserve(N);
+  try {
+    for (std::size_t I = 0; I < N; ++I)
+      Done.push_back(Pool->submit([&Job, I] { Job(I); }));
+  } catch (...) {
+    for (std::future<void> &F : Done) // they use the caller's frame
+      F.wait();
+    throw;
+  }
+  for (std::size_t I = 0; I < N; ++I) {
+    try {
+      Done[I].get();
+    } catch (...) {
+      Thrown[I] = std::current_exception();
+    }
+  }
+  return Thrown;
+}
+
+std::string messageOf(const std::exception_ptr &E) {
+  try {
+    std::rethrow_exception(E);
+  } catch (const std::exception &X) {
+    return X.what();
+  } catch (...) {
+    return "an exception that is not a std::exception";
+  }
+}
+
 } // namespace oce

@@ -17,11 +17,13 @@
 #define OCE_PARTITIONING_THREADPOOL_H
 
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
 #include <queue>
+#include <string>
 #include <thread>
 #include <type_traits>
 #include <vector>
@@ -70,6 +72,18 @@ auto ThreadPool::submit(F Task) -> std::future<decltype(Task())> {
   enqueue([P] { (*P)(); });
   return Result;
 }
+
+/// Runs Job(0), ..., Job(N - 1) on \p Pool's workers, or one after the
+/// other on this thread when \p Pool is null or this thread is one of its
+/// workers (waiting there for the pool would deadlock). Every job runs to
+/// its end whatever the others do; slot I holds what Job(I) threw (null if
+/// nothing). Returns after the last job has ended.
+std::vector<std::exception_ptr>
+runEach(ThreadPool *Pool, std::size_t N,
+        const std::function<void(std::size_t)> &Job);
+
+/// What \p E says: its what(), or that it is not a std::exception.
+std::string messageOf(const std::exception_ptr &E);
 
 } // namespace oce
 
