@@ -18,6 +18,9 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev util-linux clang-format
   # Graphviz reads what ocepp --emit=dot writes (a lit test)
   graphviz
+  # pictures of a run: POV-Ray renders the frames, ffmpeg makes the video,
+  # tinygltf writes glTF, Chromium plays the HTML viewer in its test
+  povray ffmpeg libtinygltf-dev chromium
 )
 
 missing=()
