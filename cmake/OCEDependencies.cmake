@@ -46,6 +46,8 @@ find_package(NLopt 2.7 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers)
 # LAPACK: banded LU (dgbtrf/dgbtrs), which Eigen does not provide.
 find_package(LAPACK REQUIRED)
+# tinygltf: the glTF back end of the render layer (Debian: libtinygltf-dev).
+find_package(TinyGLTF 2.7 REQUIRED CONFIG)
 # Threads: the partitioning layer's thread pool (std::thread).
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)

@@ -21,7 +21,9 @@ add_library(oce_runtime
   src/generic/Optimize.cpp
   src/generic/Roots.cpp
   src/mathspec/Body.cpp
+  src/mathspec/BodyRender.cpp
   src/mathspec/Constraint.cpp
+  src/mathspec/ConstraintRender.cpp
   src/mathspec/FlexibleBody.cpp
   src/mathspec/RigidBody.cpp
   src/numerical/Lapack.cpp
@@ -29,7 +31,16 @@ add_library(oce_runtime
   src/partitioning/IndependentSubsystems.cpp
   src/partitioning/SequencedSubsystems.cpp
   src/partitioning/ThreadPool.cpp
+  src/render/Camera.cpp
+  src/render/Canvas.cpp
+  src/render/Gltf.cpp
+  src/render/PovRay.cpp
   src/render/ProgressBar.cpp
+  src/render/Recorder.cpp
+  src/render/RenderList.cpp
+  src/render/RunPictures.cpp
+  src/render/Shape.cpp
+  src/render/Tessellation.cpp
   src/render/TimeSeries.cpp
   src/sequencing/Behavior.cpp
   src/sequencing/EventGraph.cpp
@@ -63,6 +74,8 @@ target_link_libraries(oce_runtime PUBLIC
   SUNDIALS::sunlinsolspgmr_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
   NLopt::nlopt Boost::headers LAPACK::LAPACK Threads::Threads)
+# tinygltf writes the glTF back end's files; no public header names it.
+target_link_libraries(oce_runtime PRIVATE TinyGLTF::TinyGLTF)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)
 
 install(TARGETS oce_runtime EXPORT OCETargets

@@ -17,6 +17,9 @@ add_executable(oce_runtime_tests
   runtime/StationRouteTest.cpp
   runtime/TimeSeriesTest.cpp
   runtime/ProgressBarTest.cpp
+  render/GltfTest.cpp
+  render/PovRayTest.cpp
+  render/RenderTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp
   runtime/AutoDiffTest.cpp
@@ -31,7 +34,12 @@ add_executable(oce_runtime_tests
   runtime/VariationalTest.cpp
   runtime/SubsystemsTest.cpp
   runtime/PartitioningTest.cpp)
-target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main)
+target_link_libraries(oce_runtime_tests PRIVATE OCE::runtime GTest::gtest_main
+                                               TinyGLTF::TinyGLTF)
+# The POV-Ray back end's test traces its frames with Debian's povray.
+find_program(OCE_POVRAY povray REQUIRED)
+target_compile_definitions(oce_runtime_tests PRIVATE
+  OCE_POVRAY="${OCE_POVRAY}")
 # NVectorKernelsTest checks a header private to the runtime's sources.
 target_include_directories(oce_runtime_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/runtime/src/generic)

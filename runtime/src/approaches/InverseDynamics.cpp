@@ -475,6 +475,8 @@ void InverseDynamics::solve(double T0, double T1, double Dt) {
 void InverseDynamics::render(double T) {
   for (ID_Body *B : Bodies)
     B->render(T);
+  for (const ID_Constraint *C : Constraints)
+    C->render(T);
 }
 
 Eigen::VectorXd InverseDynamics::deviation(const ID_Constraint &C) const {

@@ -2,6 +2,7 @@
 
 #include "oce/structuring/Frame.h"
 #include "oce/core/Error.h"
+#include "oce/render/Canvas.h"
 
 namespace oce {
 
@@ -107,6 +108,25 @@ void Frame::restore(StateArchive &In) {
     throw StateError("Frame::restore: expected 7 numbers");
   Fixed.Origin = Vector3(V[0], V[1], V[2]);
   Fixed.Orientation = Rotation::fromQuaternion(V[3], V[4], V[5], V[6]);
+}
+
+} // namespace oce
+
+namespace oce {
+
+void Frame::render(double T) {
+  Canvas *C = Canvas::current();
+  if (!C)
+    return;
+  FrameMotion M = worldMotion(T);
+  const Surface Axes[3] = {surfaces::red(), surfaces::green(),
+                           surfaces::blue()};
+  const char *Names[3] = {" x", " y", " z"};
+  for (int K = 0; K < 3; ++K) {
+    Eigen::Vector3d Dir = M.Orientation.matrix().col(K);
+    C->arrow({this, K}, describe() + Names[K], M.Origin.eigen(),
+             M.Origin.eigen() + AxisLength * Dir, AxisLength * 0.04, Axes[K]);
+  }
 }
 
 } // namespace oce

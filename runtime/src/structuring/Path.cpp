@@ -3,6 +3,7 @@
 #include "oce/structuring/Path.h"
 #include "oce/core/Error.h"
 #include "oce/generic/Ode.h"
+#include "oce/render/Canvas.h"
 
 #include <unsupported/Eigen/Splines>
 
@@ -280,6 +281,32 @@ Vector3 ArcLengthPath::derivative(double S, int K) const {
 double ArcLengthPath::length(double S) const {
   checkTime(S);
   return std::clamp(S, 0.0, T1);
+}
+
+} // namespace oce
+
+namespace oce {
+
+std::vector<Vector3> GenericPath::sample(int N) const {
+  if (N < 1)
+    throw Error("path: sample(" + std::to_string(N) +
+                ") needs at least one interval");
+  std::vector<Vector3> Out;
+  Out.reserve(N + 1);
+  for (int I = 0; I <= N; ++I)
+    Out.push_back(position(I == N ? T1 : T0 + (T1 - T0) * I / N));
+  return Out;
+}
+
+void GenericPath::render(double) {
+  Canvas *C = Canvas::current();
+  if (!C)
+    return;
+  std::vector<Eigen::Vector3d> Points;
+  for (const Vector3 &P : sample(200))
+    Points.push_back(P.eigen());
+  C->polyline({this, 0}, describe(), std::move(Points), 0.005,
+              surfaces::blue());
 }
 
 } // namespace oce

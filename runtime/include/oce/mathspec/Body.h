@@ -22,6 +22,7 @@
 
 #include "oce/core/Error.h"
 #include "oce/core/Object.h"
+#include "oce/render/Shape.h"
 #include "oce/structuring/Vector3.h"
 
 #include <Eigen/Core>
@@ -33,6 +34,8 @@
 #include <vector>
 
 namespace oce {
+
+class Canvas;
 
 class ID_Body;
 
@@ -156,10 +159,22 @@ public:
   /// The potential energy in the body's fields, -m g . x summed.
   virtual double potentialEnergy() const = 0;
 
+  /// Draws the body as it is now (its shape, by drawShape) and its point
+  /// forces as arrows (render/Canvas.h; nothing if no canvas is current).
+  /// \p T is the frame's time: the body draws its present state.
+  void render(double T) override;
+  /// How the body looks (the thesis's surface resource).
+  const Surface &surface() const { return Look; }
+  void setSurface(const Surface &S) { Look = S; }
+
 protected:
+  /// Draws the body's own shape on \p C.
+  virtual void drawShape(Canvas &C) const = 0;
+
   std::vector<const Field_Force *> Fields;
   std::vector<const Point_force *> PointForces;
   std::vector<const Body_torque *> Torques;
+  Surface Look;
 };
 
 } // namespace oce

@@ -64,6 +64,10 @@ public:
     return 0.0;
   }
 
+  /// Draws what the constraint holds on to (a nail, a path) on the current
+  /// canvas, if any; the points themselves belong to their bodies.
+  virtual void render(double T) const { (void)T; }
+
   /// The terms at time T, point positions Pos and velocities Vel (3k each).
   virtual void evaluate(double T, const Eigen::VectorXd &Pos,
                         const Eigen::VectorXd &Vel,
@@ -84,6 +88,7 @@ public:
   void evaluate(double T, const Eigen::VectorXd &Pos,
                 const Eigen::VectorXd &Vel,
                 ConstraintTerms &Out) const override;
+  void render(double T) const override;
 
 private:
   const ID_Nail *Nail;
@@ -108,6 +113,7 @@ public:
   void evaluate(double T, const Eigen::VectorXd &Pos,
                 const Eigen::VectorXd &Vel,
                 ConstraintTerms &Out) const override;
+  void render(double T) const override;
 
 private:
   const GenericPath *Path;

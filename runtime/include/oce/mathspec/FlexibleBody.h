@@ -90,7 +90,14 @@ public:
   void save(StateArchive &Out) const override;
   void restore(StateArchive &In) override;
 
+  /// The lattice's size in u, v and w.
+  int nu() const { return Nu; }
+  int nv() const { return Nv; }
+  int nw() const { return Nw; }
+
 protected:
+  /// The lattice's outer surface as triangles over its nodes.
+  void drawShape(Canvas &C) const override;
   /// (u, v, w) of a point given as the user wrote it.
   virtual Vector3 latticeCoordinates(const Vector3 &Local) const {
     return Local;

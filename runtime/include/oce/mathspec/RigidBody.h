@@ -103,6 +103,11 @@ public:
   void save(StateArchive &Out) const override;
   void restore(StateArchive &In) override;
 
+protected:
+  /// A body of no particular shape: its equivalent box (the box of its mass
+  /// with its principal moments), turned as the body is.
+  void drawShape(Canvas &C) const override;
+
 private:
   Vector3 F, T;
 };
@@ -112,6 +117,9 @@ public:
   ID_Sphere(double Mass, double Radius, const Vector3 &Centre);
   double radius() const { return Radius; }
   std::string typeName() const override { return "ID_Sphere"; }
+
+protected:
+  void drawShape(Canvas &C) const override;
 
 private:
   double Radius;
@@ -129,6 +137,9 @@ public:
   Vector3 end2() const { return Vector3(0, 0, Length / 2); }
   std::string typeName() const override { return "ID_Cylinder"; }
 
+protected:
+  void drawShape(Canvas &C) const override;
+
 private:
   double Radius, Length;
 };
@@ -140,6 +151,9 @@ public:
          const Rotation &Orientation = Rotation());
   const Vector3 &size() const { return Size; }
   std::string typeName() const override { return "ID_Box"; }
+
+protected:
+  void drawShape(Canvas &C) const override;
 
 private:
   Vector3 Size;

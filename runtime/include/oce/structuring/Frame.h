@@ -71,6 +71,12 @@ public:
   /// or below it.
   void reparent(const Frame *NewParent, double T);
 
+  /// Draws the frame's axes at time \p T: x red, y green, z blue arrows of
+  /// axisLength() (render/Canvas.h).
+  void render(double T) override;
+  double axisLength() const { return AxisLength; }
+  void setAxisLength(double L) { AxisLength = L; }
+
   std::string typeName() const override { return "Frame"; }
   void save(StateArchive &Out) const override;
   void restore(StateArchive &In) override;
@@ -79,6 +85,7 @@ private:
   const Frame *Parent;
   MotionFunction Motion;
   FrameMotion Fixed; ///< when Motion is empty
+  double AxisLength = 0.25;
 };
 
 } // namespace oce

@@ -51,6 +51,11 @@ public:
   /// The same curve parametrized by its arc length s in [0, length()].
   ArcLengthPath ReParmArcLength() const;
 
+  /// Draws the whole path as a thin tube (render/Canvas.h).
+  void render(double T) override;
+  /// The path as \p N + 1 points evenly spaced in its parameter.
+  std::vector<Vector3> sample(int N) const;
+
   void save(StateArchive &) const override {} // a path has no state
   void restore(StateArchive &) override {}
 
