@@ -19,6 +19,7 @@ add_library(ocepp_lib STATIC
   lib/Prepass/SignificantTokens.cpp
   lib/Prepass/SourceMap.cpp
   lib/Prepass/Utf8.cpp
+  lib/Frontend/ClangDiagnosticNames.cpp
   lib/Frontend/ClangParser.cpp
   lib/Frontend/LocationMapper.cpp
   lib/Analysis/Analysis.cpp

@@ -15,6 +15,7 @@ void AnalysisContext::report(DiagID ID, clang::SourceLocation Loc,
   Diagnostic D;
   D.Severity = DiagnosticSink::levelOf(ID);
   D.Message = DiagnosticSink::format(ID, Args);
+  D.Code = DiagnosticSink::nameOf(ID);
   Locations.fill(D, Loc, AST.getSourceManager());
   Diags.report(std::move(D));
 }

@@ -12,10 +12,11 @@ namespace {
 struct DiagInfo {
   Level Severity;
   const char *Text;
+  const char *Name;
 };
 
 const DiagInfo DiagTable[] = {
-#define DIAG(ID, LEVEL, TEXT) {Level::LEVEL, TEXT},
+#define DIAG(ID, LEVEL, TEXT) {Level::LEVEL, TEXT, #ID},
 #include "ocepp/Basic/DiagnosticKinds.def"
 };
 
@@ -106,6 +107,10 @@ Level DiagnosticSink::levelOf(DiagID ID) {
   return DiagTable[static_cast<unsigned>(ID)].Severity;
 }
 
+const char *DiagnosticSink::nameOf(DiagID ID) {
+  return DiagTable[static_cast<unsigned>(ID)].Name;
+}
+
 Diagnostic makeDiagnostic(Level L, const SourceFile &File, unsigned Offset,
                           std::string Message) {
   Diagnostic D;
@@ -132,13 +137,14 @@ void DiagnosticSink::report(Diagnostic D) {
 
 void DiagnosticSink::report(DiagID ID, const SourceFile *File, unsigned Offset,
                             llvm::ArrayRef<std::string> Args) {
-  if (File) {
-    report(makeDiagnostic(levelOf(ID), *File, Offset, format(ID, Args)));
-    return;
-  }
   Diagnostic D;
-  D.Severity = levelOf(ID);
-  D.Message = format(ID, Args);
+  if (File) {
+    D = makeDiagnostic(levelOf(ID), *File, Offset, format(ID, Args));
+  } else {
+    D.Severity = levelOf(ID);
+    D.Message = format(ID, Args);
+  }
+  D.Code = nameOf(ID);
   report(std::move(D));
 }
 

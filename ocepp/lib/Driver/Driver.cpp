@@ -134,9 +134,7 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
   const bool ClangRuns = !Opts.PrepassOnly && !Dot;
   if (ClangRuns &&
       !llvm::sys::fs::exists(Parse.ResourceDir + "/include/stddef.h")) {
-    Err << "ocepp: error: Clang's resource directory '" << Parse.ResourceDir
-        << "' has no include/stddef.h; pass --resource-dir=<dir> or set "
-           "OCEPP_RESOURCE_DIR to Clang 16's (clang-16 -print-resource-dir)\n";
+    Diags.report(DiagID::err_no_resource_dir, nullptr, 0, {Parse.ResourceDir});
     return 1;
   }
 
@@ -165,7 +163,7 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
     AOpts.DimensionStrict = Opts.DimStrict;
     auto Analyses = createDefaultAnalyses(AOpts);
     if (!parseAndAnalyze(*Input, Prepass, Parse, Analyses, Diags))
-      Err << "ocepp: error: Clang could not run on '" << Input->name() << "'\n";
+      Diags.report(DiagID::err_clang_did_not_run, nullptr, 0, {Input->name()});
   }
 
   if (Dot && Prepass.Success && Prepass.EventGraphs.empty())

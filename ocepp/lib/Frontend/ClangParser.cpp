@@ -4,6 +4,7 @@
 #include "ocepp/Analysis/Analysis.h"
 #include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Basic/SourceFile.h"
+#include "ocepp/Frontend/ClangDiagnosticNames.h"
 #include "ocepp/Frontend/LocationMapper.h"
 #include "ocepp/Prepass/Prepass.h"
 
@@ -56,6 +57,8 @@ public:
     llvm::SmallString<256> Message;
     Info.FormatDiagnostic(Message);
     D.Message = Message.str().str();
+    if (const char *Name = clangDiagnosticName(Info.getID()))
+      D.Code = std::string("clang.") + Name;
     llvm::StringRef Flag =
         clang::DiagnosticIDs::getWarningOptionForDiag(Info.getID());
     if (!Flag.empty()) {

@@ -52,6 +52,10 @@ struct Diagnostic {
   Level Severity = Level::Error;
   Location Loc;
   std::string Message;
+  /// What kind of diagnostic this is, stable across messages: ocepp's own
+  /// DiagID name ("err_dim_mismatch"), "clang.<Clang's name>"
+  /// ("clang.err_undeclared_var_use"), or empty.
+  std::string Code;
   std::string Flag;       ///< "-Wunused-variable", or empty
   std::string SourceLine; ///< the line at Loc, shown with a caret
   /// Where Loc's file was included from, innermost first.
@@ -86,6 +90,8 @@ public:
   /// The text of \p ID with %0, %1 ... replaced by \p Args.
   static std::string format(DiagID ID, llvm::ArrayRef<std::string> Args);
   static Level levelOf(DiagID ID);
+  /// The name of \p ID in DiagnosticKinds.def ("err_dim_mismatch").
+  static const char *nameOf(DiagID ID);
 
 private:
   llvm::raw_ostream &OS;
