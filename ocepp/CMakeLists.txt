@@ -6,7 +6,10 @@ configure_file(include/ocepp/Basic/Version.h.in
 
 add_library(ocepp_lib STATIC
   lib/Basic/Diagnostics.cpp
+  lib/Basic/JsonLinesWriter.cpp
+  lib/Basic/SarifWriter.cpp
   lib/Basic/SourceFile.cpp
+  lib/Basic/StructuredDiagnostics.cpp
   lib/Dimension/Dimension.cpp
   lib/Prepass/ConstraintLowering.cpp
   lib/Prepass/DimensionLowering.cpp

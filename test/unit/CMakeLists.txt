@@ -50,6 +50,7 @@ add_executable(ocepp_unit_tests
   ocepp/SourceMapTest.cpp
   ocepp/EmitterTest.cpp
   ocepp/OptionsTest.cpp
+  ocepp/StructuredDiagnosticsTest.cpp
   ocepp/VerifierTest.cpp
   ocepp/DimensionTest.cpp
   ocepp/ConstraintTest.cpp
