@@ -30,6 +30,7 @@ add_library(ocepp_lib STATIC
   lib/Emit/DotEmitter.cpp
   lib/Emit/Emitter.cpp
   lib/Verify/Verifier.cpp
+  lib/Driver/DiagnosticOutput.cpp
   lib/Driver/Driver.cpp
   lib/Driver/Options.cpp
 )

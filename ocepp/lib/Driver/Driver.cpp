@@ -2,6 +2,8 @@
 //
 // load -> stage 1 (pre-pass) -> stage 2 (Clang) -> stage 3 (analyses)
 //      -> stage 4 (emission), or -verify instead of printing diagnostics.
+// Diagnostics are printed as Clang does, or reported as SARIF or JSON at the
+// end (DiagnosticOutput); -verify reports its mismatches the same way.
 // Output is written only when no error was reported, and atomically, so a
 // failed run never leaves a C++ file behind.
 //
@@ -12,6 +14,7 @@
 #include "ocepp/Basic/Diagnostics.h"
 #include "ocepp/Basic/SourceFile.h"
 #include "ocepp/Basic/Version.h"
+#include "ocepp/Driver/DiagnosticOutput.h"
 #include "ocepp/Driver/Options.h"
 #include "ocepp/Emit/DotEmitter.h"
 #include "ocepp/Emit/Emitter.h"
@@ -96,10 +99,18 @@ void printVersion(llvm::raw_ostream &OS) {
 
 int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
               llvm::raw_ostream &Err) {
-  DiagnosticSink Diags(Err);
+  // The command line says how to report, so its own diagnostics wait.
+  DiagnosticSink CommandLine(Err);
+  CommandLine.setBuffering(true);
   Options Opts;
-  if (!parseOptions(Args, Opts, Diags))
-    return 1;
+  const bool Parsed = parseOptions(Args, Opts, CommandLine);
+  DiagnosticOutput Output(Opts, Err);
+  DiagnosticSink Diags(Err);
+  Diags.setBuffering(!Output.printsText());
+  for (const Diagnostic &D : CommandLine.diagnostics())
+    Diags.report(D);
+  if (!Parsed)
+    return Output.finish(Diags, 1, /*Summary=*/false);
   if (Opts.Help) {
     printHelp(llvm::outs());
     return 0;
@@ -110,12 +121,12 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
   }
   if (Opts.Inputs.empty()) {
     Diags.report(DiagID::err_no_input, nullptr, 0);
-    return 1;
+    return Output.finish(Diags, 1, /*Summary=*/false);
   }
   if (Opts.Inputs.size() > 1) {
     Diags.report(DiagID::err_too_many_inputs, nullptr, 0,
                  {Opts.Inputs[0], Opts.Inputs[1]});
-    return 1;
+    return Output.finish(Diags, 1, /*Summary=*/false);
   }
 
   ParseOptions Parse;
@@ -135,18 +146,18 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
   if (ClangRuns &&
       !llvm::sys::fs::exists(Parse.ResourceDir + "/include/stddef.h")) {
     Diags.report(DiagID::err_no_resource_dir, nullptr, 0, {Parse.ResourceDir});
-    return 1;
+    return Output.finish(Diags, 1, /*Summary=*/false);
   }
 
   std::optional<SourceFile> Input = loadInput(Opts.Inputs[0], Diags);
   if (!Input)
-    return 1;
+    return Output.finish(Diags, 1, /*Summary=*/false);
   std::string OutPath =
       Opts.Output.empty() ? defaultOutput(Input->name(), Dot ? ".dot" : ".cpp")
                           : Opts.Output;
   if (sameFile(OutPath, Input->name())) {
     Diags.report(DiagID::err_output_is_input, nullptr, 0, {OutPath});
-    return 1;
+    return Output.finish(Diags, 1, /*Summary=*/false);
   }
   if (!Opts.DepFile.empty()) {
     Parse.DepFile = Opts.DepFile;
@@ -155,7 +166,8 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
 
   // -verify keeps the run's diagnostics and reports only mismatches.
   DiagnosticSink Report(Err);
-  Diags.setBuffering(Opts.Verify);
+  Report.setBuffering(!Output.printsText());
+  Diags.setBuffering(Opts.Verify || !Output.printsText());
 
   PrepassResult Prepass = runPrepass(*Input, Diags, createDefaultLowerings());
   if (Prepass.Success && ClangRuns) {
@@ -188,8 +200,8 @@ int runDriver(const char *Argv0, llvm::ArrayRef<const char *> Args,
     llvm::sys::fs::remove(Opts.DepFile); // no dependencies of nothing
   }
 
-  (Opts.Verify ? Report : Diags).printSummary();
-  return Ok ? 0 : 1;
+  return Output.finish(Opts.Verify ? Report : Diags, Ok ? 0 : 1,
+                       /*Summary=*/true);
 }
 
 } // namespace ocepp

@@ -70,6 +70,19 @@ std::string apply(OptID ID, llvm::StringRef Value, Options &Opts) {
     else
       return "cpp or dot";
     break;
+  case OptID::DiagnosticsFormat:
+    if (Value == "text")
+      Opts.Diagnostics = Options::DiagnosticFormat::Text;
+    else if (Value == "sarif")
+      Opts.Diagnostics = Options::DiagnosticFormat::Sarif;
+    else if (Value == "json")
+      Opts.Diagnostics = Options::DiagnosticFormat::Json;
+    else
+      return "text, sarif or json";
+    break;
+  case OptID::DiagnosticsFile:
+    Opts.DiagnosticsFile = Value.str();
+    break;
   case OptID::PrepassOnly:
     Opts.PrepassOnly = true;
     break;
@@ -169,6 +182,15 @@ bool parseOptions(llvm::ArrayRef<const char *> Args, Options &Opts,
       Diags.report(DiagID::err_unknown_argument, nullptr, 0, {Arg.str()});
       Ok = false;
     }
+  }
+  if (!Opts.DiagnosticsFile.empty() &&
+      Opts.Diagnostics == Options::DiagnosticFormat::Text) {
+    Diags.report(DiagID::err_diagnostics_file_needs_format, nullptr, 0);
+    Ok = false;
+  }
+  if (Opts.DiagnosticsFile == "-" && Opts.Output == "-") {
+    Diags.report(DiagID::err_both_to_stdout, nullptr, 0);
+    Ok = false;
   }
   return Ok;
 }

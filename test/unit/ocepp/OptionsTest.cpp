@@ -68,6 +68,42 @@ TEST(Options, EmitIsCppOrDot) {
   EXPECT_NE(P.Errors.find("'svg'"), std::string::npos) << P.Errors;
 }
 
+TEST(Options, DiagnosticsFormatIsTextSarifOrJson) {
+  using Format = Options::DiagnosticFormat;
+  EXPECT_EQ(parse({"in.oce"}).Opts.Diagnostics, Format::Text);
+  EXPECT_EQ(parse({"--diagnostics-format=sarif"}).Opts.Diagnostics,
+            Format::Sarif);
+  EXPECT_EQ(parse({"--diagnostics-format=json"}).Opts.Diagnostics,
+            Format::Json);
+  EXPECT_EQ(parse({"--diagnostics-format=json", "--diagnostics-format=text"})
+                .Opts.Diagnostics,
+            Format::Text);
+  Parsed P = parse({"in.oce", "--diagnostics-format=xml"});
+  EXPECT_FALSE(P.Ok);
+  EXPECT_NE(P.Errors.find("invalid value 'xml' for '--diagnostics-format=': "
+                          "expected text, sarif or json"),
+            std::string::npos)
+      << P.Errors;
+}
+
+TEST(Options, DiagnosticsFileNeedsAStructuredFormat) {
+  Parsed P = parse(
+      {"in.oce", "--diagnostics-format=sarif", "--diagnostics-file=out.sarif"});
+  ASSERT_TRUE(P.Ok) << P.Errors;
+  EXPECT_EQ(P.Opts.DiagnosticsFile, "out.sarif");
+  P = parse({"in.oce", "--diagnostics-file=out.sarif"});
+  EXPECT_FALSE(P.Ok);
+  EXPECT_NE(P.Errors.find("give --diagnostics-format=sarif or json"),
+            std::string::npos)
+      << P.Errors;
+  P = parse({"in.oce", "-o", "-", "--diagnostics-format=json",
+             "--diagnostics-file=-"});
+  EXPECT_FALSE(P.Ok);
+  EXPECT_NE(P.Errors.find("cannot both go to standard output"),
+            std::string::npos)
+      << P.Errors;
+}
+
 TEST(Options, EveryBadArgumentIsReported) {
   Parsed P = parse({"-frobnicate", "in.oce", "--nope", "-o"});
   EXPECT_FALSE(P.Ok);
@@ -92,8 +128,9 @@ TEST(Options, HelpAndVersion) {
   llvm::raw_string_ostream OS(Help);
   printHelp(OS);
   OS.flush();
-  for (const char *Opt : {"-o <file>", "-I <dir>", "-D <macro>", "-std=",
-                          "-verify", "--depfile=", "--resource-dir=", "--"})
+  for (const char *Opt : {"-o <file>", "-I <dir>", "-D <macro>",
+                          "-std=", "-verify", "--depfile=", "--resource-dir=",
+                          "--diagnostics-format=", "--diagnostics-file=", "--"})
     EXPECT_NE(Help.find(Opt), std::string::npos) << Opt;
 }
 

@@ -24,6 +24,10 @@ struct Options {
   std::string ResourceDir;
   enum class EmitKind { Cpp, Dot };
   EmitKind Emit = EmitKind::Cpp; ///< --emit=cpp|dot
+  enum class DiagnosticFormat { Text, Sarif, Json };
+  /// --diagnostics-format=text|sarif|json
+  DiagnosticFormat Diagnostics = DiagnosticFormat::Text;
+  std::string DiagnosticsFile; ///< "" for standard error
   bool PrepassOnly = false;
   bool LineDirectives = true;
   bool Help = false;
