@@ -6,7 +6,10 @@ configure_file(include/ocepp/Basic/Version.h.in
 
 add_library(ocepp_lib STATIC
   lib/Basic/Diagnostics.cpp
+  lib/Basic/JsonLinesWriter.cpp
+  lib/Basic/SarifWriter.cpp
   lib/Basic/SourceFile.cpp
+  lib/Basic/StructuredDiagnostics.cpp
   lib/Dimension/Dimension.cpp
   lib/Prepass/ConstraintLowering.cpp
   lib/Prepass/DimensionLowering.cpp
@@ -19,6 +22,7 @@ add_library(ocepp_lib STATIC
   lib/Prepass/SignificantTokens.cpp
   lib/Prepass/SourceMap.cpp
   lib/Prepass/Utf8.cpp
+  lib/Frontend/ClangDiagnosticNames.cpp
   lib/Frontend/ClangParser.cpp
   lib/Frontend/LocationMapper.cpp
   lib/Analysis/Analysis.cpp
@@ -26,6 +30,7 @@ add_library(ocepp_lib STATIC
   lib/Emit/DotEmitter.cpp
   lib/Emit/Emitter.cpp
   lib/Verify/Verifier.cpp
+  lib/Driver/DiagnosticOutput.cpp
   lib/Driver/Driver.cpp
   lib/Driver/Options.cpp
 )
