@@ -1,5 +1,28 @@
 # The thesis's examples as real programs, each built through ocepp with
 # oce_add_executable and run as a test that checks its numbers.
+
+# Pictures of a sample, by one command: `cmake --build build --target
+# pictures-<sample>` (or `pictures` for every sample that has them) runs it
+# with --pictures, traces its frames with POV-Ray and makes a video with
+# ffmpeg, under build/pictures/<sample>/ (see docs/rendering.md).
+find_program(OCE_POVRAY_PROGRAM povray REQUIRED)
+find_program(OCE_FFMPEG_PROGRAM ffmpeg REQUIRED)
+add_custom_target(pictures)
+function(oce_sample_pictures name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "ARGS")
+  add_custom_target(pictures-${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}> -DNAME=${name}
+            -DOUT=${PROJECT_BINARY_DIR}/pictures/${name}
+            "-DARGS=${arg_ARGS}"
+            -DPOVRAY=${OCE_POVRAY_PROGRAM} -DFFMPEG=${OCE_FFMPEG_PROGRAM}
+            -P ${PROJECT_SOURCE_DIR}/cmake/RenderPictures.cmake
+    DEPENDS ${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}
+    USES_TERMINAL
+    COMMENT "Pictures of ${name}: POV-Ray frames, a video and a still")
+  add_dependencies(pictures pictures-${name})
+endfunction()
+
 add_subdirectory(ball_off_table)
 add_subdirectory(three_inclines)
 add_subdirectory(robot_workcell)
@@ -14,6 +37,21 @@ add_subdirectory(brachistochrone)
 add_subdirectory(obstacle_course)
 add_subdirectory(editor_layout)
 add_subdirectory(airplane)
+
+oce_sample_pictures(ball_off_table)
+oce_sample_pictures(three_inclines)
+oce_sample_pictures(robot_workcell)
+oce_sample_pictures(rube_goldberg)
+oce_sample_pictures(rocket)
+oce_sample_pictures(ik_robot3)
+oce_sample_pictures(double_pendulum)
+oce_sample_pictures(brachistochrone)
+oce_sample_pictures(obstacle_course)
+oce_sample_pictures(editor_layout)
+oce_sample_pictures(airplane)
+oce_sample_pictures(rigid_assembly)
+oce_sample_pictures(flexible_cubes)
+oce_sample_pictures(pendulum_flexible)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.

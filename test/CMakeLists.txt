@@ -18,6 +18,7 @@ add_test(NAME lit.ocepp
          COMMAND ${Python3_EXECUTABLE} ${OCE_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR}/lit)
 set_tests_properties(lit.ocepp PROPERTIES LABELS "lit")
 
+add_subdirectory(pictures)
 add_subdirectory(passthrough)
 add_subdirectory(cmake)
 

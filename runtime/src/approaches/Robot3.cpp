@@ -1,6 +1,7 @@
 //===- Robot3.cpp - The three-joint arm's closed-form inverse kinematics --===//
 
 #include "oce/approaches/Robot3.h"
+#include "oce/render/Canvas.h"
 
 #include "oce/core/StateArchive.h"
 
@@ -68,6 +69,28 @@ Eigen::Vector3d IK_robot3::inBase(const Vector3 &P, double T) const {
 
 Vector3 IK_robot3::toWorld(const Eigen::Vector3d &P, double T) const {
   return Base ? Base->toWorld(Vector3(P), T) : Vector3(P);
+}
+
+void IK_robot3::render(double T) {
+  Canvas *C = Canvas::current();
+  if (!C)
+    return;
+  const Eigen::Vector3d Foot = toWorld(Eigen::Vector3d::Zero(), T).eigen();
+  const Eigen::Vector3d Shoulder = shoulder(T).eigen();
+  const Eigen::Vector3d Elbow = elbow(Theta, T).eigen();
+  const Eigen::Vector3d Tool = tool(Theta, T).eigen();
+  const double R = 0.04 * (L1 + L2 + L3) / 1.5; // thick enough to see
+  const std::string Me = describe();
+  C->cylinder({this, 0}, Me + " base", Foot - Eigen::Vector3d(0, 0, 0.02),
+              Foot + Eigen::Vector3d(0, 0, 0.02), 3 * R, surfaces::dark());
+  C->cylinder({this, 1}, Me + " column", Foot, Shoulder, R, surfaces::grey());
+  C->cylinder({this, 2}, Me + " upper arm", Shoulder, Elbow, 0.8 * R,
+              surfaces::blue());
+  C->cylinder({this, 3}, Me + " forearm", Elbow, Tool, 0.6 * R,
+              surfaces::blue());
+  C->sphere({this, 4}, Me + " shoulder", Shoulder, 1.3 * R, surfaces::dark());
+  C->sphere({this, 5}, Me + " elbow", Elbow, 1.1 * R, surfaces::dark());
+  C->sphere({this, 6}, Me + " tool", Tool, 0.9 * R, surfaces::yellow());
 }
 
 Vector3 IK_robot3::shoulder(double T) const {

@@ -96,6 +96,26 @@ void Canvas::cylinder(ShapeKey Key, const std::string &Label,
   Sh.Size = Eigen::Vector3d(Radius, Radius, Length);
 }
 
+void Canvas::slab(ShapeKey Key, const std::string &Label,
+                  const Eigen::Vector3d &From, const Eigen::Vector3d &To,
+                  const Eigen::Vector3d &Normal, double Thickness, double Depth,
+                  const Surface &S) {
+  Eigen::Vector3d Along = To - From;
+  double Length = Along.norm();
+  if (!(Length > 0))
+    throw Error("render: slab '" + Label + "' has no length");
+  Along /= Length;
+  // The normal made square to the slab's line.
+  Eigen::Vector3d Up = Normal - Normal.dot(Along) * Along;
+  if (!(Up.norm() > 0))
+    throw Error("render: slab '" + Label + "' faces along its own line");
+  Up.normalize();
+  Eigen::Isometry3d Pose = Eigen::Isometry3d::Identity();
+  Pose.linear() << Along, Up.cross(Along), Up;
+  Pose.translation() = (From + To) / 2 - Up * Thickness / 2;
+  box(Key, Label, Pose, Eigen::Vector3d(Length, Depth, Thickness), S);
+}
+
 void Canvas::arrow(ShapeKey Key, const std::string &Label,
                    const Eigen::Vector3d &From, const Eigen::Vector3d &To,
                    double Radius, const Surface &S) {

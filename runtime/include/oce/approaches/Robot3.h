@@ -107,6 +107,9 @@ public:
   /// The arm as a KinematicChain (same angles, limits and base).
   KinematicChain chain() const;
 
+  /// Draws the robot in its present angles: base, column, upper arm and
+  /// forearm as cylinders, the joints and the tool as balls.
+  void render(double T) override;
   std::string typeName() const override { return "IK_robot3"; }
   /// The state: the three angles.
   void save(StateArchive &Out) const override;

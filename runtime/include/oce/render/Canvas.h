@@ -59,6 +59,12 @@ public:
   void cylinder(ShapeKey Key, const std::string &Label,
                 const Eigen::Vector3d &End1, const Eigen::Vector3d &End2,
                 double Radius, const Surface &S);
+  /// A plank (a box) whose top face's centre line runs from \p From to
+  /// \p To, facing \p Normal: \p Thickness below it, \p Depth across.
+  /// Inclines, table tops, floors.
+  void slab(ShapeKey Key, const std::string &Label, const Eigen::Vector3d &From,
+            const Eigen::Vector3d &To, const Eigen::Vector3d &Normal,
+            double Thickness, double Depth, const Surface &S);
   void arrow(ShapeKey Key, const std::string &Label,
              const Eigen::Vector3d &From, const Eigen::Vector3d &To,
              double Radius, const Surface &S);

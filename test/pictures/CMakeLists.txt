@@ -1,0 +1,19 @@
+# Rendered frames of samples, checked: traced by POV-Ray, each listed object
+# must show in its colour at the pixel where the recorded run puts it.
+add_executable(oce_frame_check FrameCheck.cpp)
+target_link_libraries(oce_frame_check PRIVATE OCE::runtime TinyGLTF::TinyGLTF)
+target_compile_definitions(oce_frame_check PRIVATE OCE_POVRAY="${OCE_POVRAY}")
+
+function(oce_check_frames name frames)
+  add_test(NAME pictures.${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}> -DNAME=${name}
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}
+            -DCHECK=$<TARGET_FILE:oce_frame_check> "-DFRAMES=${frames}"
+            "-DNODES=${ARGN}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckFrames.cmake)
+  set_tests_properties(pictures.${name} PROPERTIES LABELS "pictures")
+endfunction()
+
+oce_check_frames(rigid_assembly "0;60;120" "ID_Box 'box'=blue"
+                 "ID_Cylinder 'cylinder'=orange" "ID_Sphere 'sphere'=red")
+oce_check_frames(pendulum_flexible "0;50;99" "ID_Cylinder 'cylinder'=orange")
