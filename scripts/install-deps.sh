@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs, from Debian's packages, whatever OCE needs that this machine lacks.
+# Installs, from Debian's packages, whatever OCE needs that this machine lacks,
+# and the HTML viewer's npm packages (viewer/) from the npm registry.
 # Idempotent: it asks dpkg first and installs only the missing packages, and it
 # prints every command it runs. It needs root (or sudo) only when something is
 # missing.
@@ -23,6 +24,11 @@ packages=(
   povray ffmpeg libtinygltf-dev chromium
 )
 
+# The HTML viewer's npm packages (below) need npm; Debian's if there is none.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(npm)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
@@ -30,29 +36,40 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages already installed; nothing to do."
-  exit 0
-fi
-
-sudo=()
-if [ "$(id -u)" -ne 0 ]; then
-  if command -v sudo >/dev/null 2>&1; then
-    sudo=(sudo)
-  else
-    echo "install-deps: missing packages: ${missing[*]}" >&2
-    echo "install-deps: run this script as root, or install them with apt-get." >&2
-    exit 1
-  fi
-fi
-
 run() {
   echo "+ $*"
   "$@"
 }
 
-echo "install-deps: missing packages: ${missing[*]}"
-run "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
-run "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y \
-  --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed; nothing to do."
+else
+  sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then
+      sudo=(sudo)
+    else
+      echo "install-deps: missing packages: ${missing[*]}" >&2
+      echo "install-deps: run this script as root, or install them with apt-get." >&2
+      exit 1
+    fi
+  fi
+  echo "install-deps: missing packages: ${missing[*]}"
+  run "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+  run "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y \
+    --no-install-recommends "${missing[@]}"
+fi
+
+# The HTML viewer's npm packages (three.js, esbuild, playwright-core), as
+# viewer/package-lock.json pins them, from the npm registry: when they are
+# missing, or package-lock.json changed since npm last installed them (npm ci
+# records that in node_modules/.package-lock.json). The build downloads
+# nothing; it only checks that this was done.
+viewer="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/viewer"
+if [ ! -d "$viewer/node_modules" ] ||
+   [ "$viewer/package-lock.json" -nt "$viewer/node_modules/.package-lock.json" ]; then
+  (cd "$viewer" && run npm ci --no-audit --no-fund)
+else
+  echo "install-deps: viewer/node_modules is up to date with package-lock.json."
+fi
 echo "install-deps: done."
