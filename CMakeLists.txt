@@ -25,6 +25,7 @@ option(OCE_BUILD_BENCH "Build the benchmarks" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(OCEDependencies)
+include(OCEViewer)
 
 # The CMake functions users call (oce_add_executable); stdlib and samples use
 # them from the build tree exactly as an installed package provides them.

@@ -29,6 +29,7 @@ add_library(oce_runtime
   src/partitioning/IndependentSubsystems.cpp
   src/partitioning/SequencedSubsystems.cpp
   src/partitioning/ThreadPool.cpp
+  src/render/HtmlViewer.cpp
   src/render/ProgressBar.cpp
   src/render/TimeSeries.cpp
   src/sequencing/Behavior.cpp
@@ -64,6 +65,8 @@ target_link_libraries(oce_runtime PUBLIC
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
   NLopt::nlopt Boost::headers LAPACK::LAPACK Threads::Threads)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)
+# writeHtmlViewer's page and script, bundled from viewer/ (cmake/OCEViewer.cmake).
+oce_add_viewer_assets(oce_runtime)
 
 install(TARGETS oce_runtime EXPORT OCETargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -16,6 +16,7 @@ add_executable(oce_runtime_tests
   runtime/OptPathTest.cpp
   runtime/StationRouteTest.cpp
   runtime/TimeSeriesTest.cpp
+  runtime/HtmlViewerTest.cpp
   runtime/ProgressBarTest.cpp
   runtime/PathTest.cpp
   runtime/SvgPathTest.cpp

@@ -38,6 +38,7 @@
 #include "oce/partitioning/IndependentSubsystems.h"
 #include "oce/partitioning/SequencedSubsystems.h"
 #include "oce/partitioning/ThreadPool.h"
+#include "oce/render/HtmlViewer.h"
 #include "oce/render/ProgressBar.h"
 #include "oce/render/TimeSeries.h"
 #include "oce/sequencing/Behavior.h"
