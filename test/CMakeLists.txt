@@ -1,6 +1,7 @@
 # Tests: GoogleTest unit tests of the runtime and of ocepp's stages, lit tests
 # of ocepp (FileCheck and -verify), third-party C++ passed through ocepp, the
-# installed CMake package, and the samples (in samples/).
+# installed CMake package, the HTML viewer in Chromium, and the samples (in
+# samples/).
 include(GoogleTest)
 
 add_subdirectory(unit)
@@ -20,6 +21,7 @@ set_tests_properties(lit.ocepp PROPERTIES LABELS "lit")
 
 add_subdirectory(passthrough)
 add_subdirectory(cmake)
+add_subdirectory(viewer)
 
 # Style: every C++ source is clang-format clean (.clang-format at the root).
 find_program(OCE_CLANG_FORMAT NAMES clang-format clang-format-16 clang-format-14)

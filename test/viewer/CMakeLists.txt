@@ -1,0 +1,24 @@
+# The HTML viewer (docs/viewer.md): a small recorded run, written with
+# tinygltf into a viewer page, played in a real headless Chromium driven by
+# playwright-core (one of the viewer's npm packages).
+find_package(TinyGLTF CONFIG REQUIRED)
+add_executable(oce_viewer_sample WriteViewerSample.cpp)
+target_link_libraries(oce_viewer_sample PRIVATE OCE::runtime TinyGLTF::TinyGLTF)
+
+set(_page ${CMAKE_CURRENT_BINARY_DIR}/viewer_sample.html)
+add_test(NAME viewer.sample COMMAND oce_viewer_sample ${_page})
+set_tests_properties(viewer.sample PROPERTIES FIXTURES_SETUP viewer_page
+                                              LABELS viewer)
+
+find_program(OCE_CHROMIUM NAMES chromium chromium-browser
+             DOC "Chromium, for the HTML viewer's browser test")
+if(OCE_CHROMIUM)
+  add_test(NAME viewer.browser
+           COMMAND ${OCE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_browser.mjs
+                   ${OCE_CHROMIUM} ${OCE_VIEWER_DIR} ${_page})
+  set_tests_properties(viewer.browser PROPERTIES
+    FIXTURES_REQUIRED viewer_page LABELS "viewer;viewer.browser" TIMEOUT 120)
+else()
+  message(WARNING "chromium not found: the HTML viewer's browser test is not "
+                  "run (scripts/install-deps.sh installs it)")
+endif()
