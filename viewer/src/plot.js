@@ -44,15 +44,21 @@ function range(values) {
   return [lo - pad, hi + pad];
 }
 
-/// The value of \p values at time \p t, linear between records.
+/// The value of \p values at time \p t, linear between records (times are
+/// sorted: a binary search for the first at or after t).
 function valueAt(times, values, t) {
   if (times.length === 0) return NaN;
-  const hi = times.findIndex((time) => time >= t);
-  if (hi < 0) return values[values.length - 1];
-  if (hi === 0) return values[0];
-  const lo = hi - 1;
-  const f = (t - times[lo]) / (times[hi] - times[lo] || 1);
-  return values[lo] + f * (values[hi] - values[lo]);
+  let lo = 0;
+  let hi = times.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (times[mid] < t) lo = mid + 1;
+    else hi = mid;
+  }
+  if (lo === times.length) return values[lo - 1];
+  if (lo === 0) return values[0];
+  const f = (t - times[lo - 1]) / (times[lo] - times[lo - 1] || 1);
+  return values[lo - 1] + f * (values[lo] - values[lo - 1]);
 }
 
 export function columnLabel(column) {
