@@ -32,7 +32,8 @@ run(${CMAKE_COMMAND} --build ${build})
 if(NOT last_output MATCHES "ocepp .*main\\.oce")
   message(FATAL_ERROR "the build did not run ocepp:\n${last_output}")
 endif()
-expect_output(${build}/consumer "g = 9.81 m/s^2, oce 0.1.0\n")
+expect_output(${build}/consumer
+              "g = 9.81 m/s^2, oce 0.1.0, viewer embedded\n")
 
 # Nothing changed: nothing is rebuilt.
 run(${CMAKE_COMMAND} --build ${build})
@@ -48,13 +49,14 @@ if(NOT last_output MATCHES "ocepp .*main\\.oce")
   message(FATAL_ERROR "editing an included header did not rerun ocepp:\n"
                       "${last_output}")
 endif()
-expect_output(${build}/consumer "g = 1.62 m/s^2, oce 0.1.0\n")
+expect_output(${build}/consumer
+              "g = 1.62 m/s^2, oce 0.1.0, viewer embedded\n")
 
 # A C++ error in the .oce is reported at the .oce's line.
 file(APPEND ${src}/main.oce "int broken = undeclared;\n")
 execute_process(COMMAND ${CMAKE_COMMAND} --build ${build}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "main\\.oce:14:14: error: use of undeclared identifier 'undeclared'")
-  message(FATAL_ERROR "expected ocepp's error at main.oce:14:14:\n${out}${err}")
+if(rc EQUAL 0 OR NOT "${out}${err}" MATCHES "main\\.oce:20:14: error: use of undeclared identifier 'undeclared'")
+  message(FATAL_ERROR "expected ocepp's error at main.oce:20:14:\n${out}${err}")
 endif()
 message(STATUS "package test with ${GENERATOR}: ok")
