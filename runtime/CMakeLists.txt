@@ -34,6 +34,7 @@ add_library(oce_runtime
   src/render/Camera.cpp
   src/render/Canvas.cpp
   src/render/Gltf.cpp
+  src/render/HtmlViewer.cpp
   src/render/PovRay.cpp
   src/render/ProgressBar.cpp
   src/render/Recorder.cpp
@@ -77,6 +78,8 @@ target_link_libraries(oce_runtime PUBLIC
 # tinygltf writes the glTF back end's files; no public header names it.
 target_link_libraries(oce_runtime PRIVATE TinyGLTF::TinyGLTF)
 target_compile_options(oce_runtime PRIVATE -Wall -Wextra)
+# writeHtmlViewer's page and script, bundled from viewer/ (cmake/OCEViewer.cmake).
+oce_add_viewer_assets(oce_runtime)
 
 install(TARGETS oce_runtime EXPORT OCETargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

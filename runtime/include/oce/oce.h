@@ -41,6 +41,7 @@
 #include "oce/render/Camera.h"
 #include "oce/render/Canvas.h"
 #include "oce/render/Gltf.h"
+#include "oce/render/HtmlViewer.h"
 #include "oce/render/PovRay.h"
 #include "oce/render/ProgressBar.h"
 #include "oce/render/Recorder.h"
