@@ -231,6 +231,14 @@ void GenericOde::setKrylovDimension(int MaxL) {
   P.reset(); // takes effect at the next solve, from the current state
 }
 
+void GenericOde::setLinearToleranceFactor(double Factor) {
+  if (!(Factor >= 0) || !std::isfinite(Factor))
+    throw OdeError("GenericOde::setLinearToleranceFactor: the factor must be "
+                   "finite and not negative (0: CVODE's default)");
+  LinearToleranceFactor = Factor;
+  P.reset(); // takes effect at the next solve, from the current state
+}
+
 void GenericOde::setPreconditioner(OdePreconditioner Pre) {
   if (static_cast<bool>(Pre.Setup) != static_cast<bool>(Pre.Solve))
     throw OdeError("GenericOde::setPreconditioner: needs both Setup and "
@@ -283,6 +291,7 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
                               KrylovDimension, P->Ctx);
       Flag |= P->LS ? 0 : -1;
       Flag |= CVodeSetLinearSolver(P->Mem, P->LS, nullptr);
+      Flag |= CVodeSetEpsLin(P->Mem, LinearToleranceFactor); // 0: default
       if (Pre) {
         P->Pre = &Preconditioner;
         Flag |= CVodeSetPreconditioner(P->Mem, precSetup, precSolve);

@@ -207,6 +207,29 @@ TEST(GenericOde, BDFKrylovSolvesAStiffProblemWithoutAMatrix) {
       << Adams.Steps << " Adams steps, " << Krylov.Steps << " BDFKrylov";
 }
 
+TEST(GenericOde, BDFKrylovsLinearToleranceTradesIterationsNotAccuracy) {
+  // GMRES stopping at 0.5 instead of 0.05 times Newton's tolerance: fewer
+  // Krylov iterations, the same answer to the integration's accuracy.
+  const Heat H(199);
+  auto Run = [&H](double Factor, int Dimension, VectorXd &U) {
+    GenericOde Ode(OdeMethod::BDFKrylov, H.N, 0.0, H, 1e-8);
+    Ode.setLinearToleranceFactor(Factor);
+    Ode.setKrylovDimension(Dimension);
+    U = H.exact(0.0, 150);
+    Ode.solveTo(0.1, U);
+    EXPECT_LT((U - H.exact(0.1, 150)).cwiseAbs().maxCoeff(), 1e-5) << Factor;
+    return Ode.statistics();
+  };
+  VectorXd Default, Loose;
+  oce::OdeStatistics Tight = Run(0.0, 0, Default);
+  oce::OdeStatistics Looser = Run(0.5, 8, Loose);
+  EXPECT_LT(Looser.LinearIterations, Tight.LinearIterations);
+  EXPECT_LT((Loose - Default).cwiseAbs().maxCoeff(), 1e-6);
+  GenericOde Ode(OdeMethod::BDFKrylov, H.N, 0.0, H, 1e-8);
+  EXPECT_THROW(Ode.setLinearToleranceFactor(-1.0), oce::OdeError);
+  EXPECT_THROW(Ode.setLinearToleranceFactor(NAN), oce::OdeError);
+}
+
 TEST(GenericOde, BDFKrylovIsPreconditionedByTheUsersSolve) {
   // The heat equation again, with P = I - gamma A factorised in Setup (A,
   // tridiagonal, is f's Jacobian): the hook is called, GMRES needs about

@@ -125,6 +125,11 @@ public:
   /// BDFKrylov: the largest Krylov subspace GMRES builds per Newton system
   /// (0: SUNDIALS' default, 5). Takes effect at the next (re)start.
   void setKrylovDimension(int MaxL);
+  /// BDFKrylov: GMRES stops once the residual is below Factor times the
+  /// Newton iteration's own tolerance (CVODE's eplifac; 0: its default,
+  /// 0.05). A looser factor saves Krylov iterations (each an evaluation of
+  /// f) where Newton converges anyway. Takes effect at the next (re)start.
+  void setLinearToleranceFactor(double Factor);
   /// BDFKrylov: precondition GMRES with P (both functions set), or, with
   /// an empty P, not at all (the default). Takes effect at the next
   /// (re)start.
@@ -201,6 +206,7 @@ private:
   Eigen::VectorXd ATol;
   double EulerStep = 0;
   int KrylovDimension = 0;
+  double LinearToleranceFactor = 0;
   OdePreconditioner Preconditioner;
   int MaxOrder = 0;
   int RootCount = 0;
