@@ -124,6 +124,15 @@ void InverseDynamics::setPreconditioning(bool On) {
   Ode.reset();
 }
 
+void InverseDynamics::setKrylov(int Dimension, double Factor) {
+  if (Dimension < 0 || !(Factor >= 0) || !std::isfinite(Factor))
+    throw Error("InverseDynamics: the Krylov dimension and the linear "
+                "tolerance factor must not be negative (0: SUNDIALS')");
+  KrylovDimension = Dimension;
+  LinearToleranceFactor = Factor;
+  Ode.reset();
+}
+
 void InverseDynamics::warn(const std::string &Message) {
   Warnings.push_back(Message);
   if (WarningHook)
@@ -436,6 +445,8 @@ void InverseDynamics::simulate(double T0, double T1, double Dt,
         Tolerance);
     if (MaxOrder > 0)
       Ode->setMaxOrder(MaxOrder);
+    Ode->setKrylovDimension(KrylovDimension);
+    Ode->setLinearToleranceFactor(LinearToleranceFactor);
     if (Method == OdeMethod::BDFKrylov && Preconditioning) {
       OdePreconditioner Pre;
       Pre.Setup = [this](double, const Eigen::Ref<const Eigen::VectorXd> &Y,

@@ -454,6 +454,47 @@ TEST(InverseDynamics, PreconditionedLatticeAgreesWithTheUnpreconditioned) {
   EXPECT_LT(Worst, 1e-4); // m, of a cube that swung about 0.5 m
 }
 
+TEST(InverseDynamics, LooserKrylovSettingsKeepTheLatticesMotion) {
+  // The cube above, unpreconditioned: GMRES with a Krylov dimension of 8
+  // stopping at 0.5 of Newton's tolerance (setKrylov) takes fewer
+  // evaluations than SUNDIALS' 5 and 0.05, for the same motion.
+  auto Run = [](int Dimension, double Factor, std::vector<Vector3> &Nodes) {
+    oce::ID_FBody Cube(1.0, Vector3(0, 0, -1), Vector3(1, 1, 0), 5, 5, 5,
+                       3000.0 / 4);
+    oce::Field_Force Gravity(Vector3(0, 0, -G));
+    Cube.add_force(Gravity);
+    oce::ID_Nail Pin(Vector3(0, 0, 0));
+    oce::ID_Point Corner(Vector3(0, 0, 0), Cube);
+    oce::InverseDynamics System;
+    System.setIntegrator(oce::OdeMethod::BDFKrylov, 1e-6, 2);
+    System.setKrylov(Dimension, Factor);
+    System.add_body(Cube);
+    System.PointToNail(Pin, Corner);
+    const double E0 = System.energy();
+    double Rise = 0;
+    System.simulate(0.0, 0.5, 1e-3, [&](double) {
+      Rise = std::max(Rise, (System.energy() - E0) / (1.0 * G * 1.0));
+    });
+    EXPECT_LT(Rise, 1e-5);
+    EXPECT_LT(distance(Corner.world(), Pin.position()), 1e-9);
+    Nodes.clear();
+    for (int I = 0; I < Cube.nodeCount(); ++I)
+      Nodes.push_back(Cube.nodePosition(I));
+    return System.statistics().Evaluations;
+  };
+  std::vector<Vector3> Default, Looser;
+  const long Before = Run(0, 0.0, Default);
+  const long After = Run(8, 0.5, Looser);
+  EXPECT_LT(After, Before);
+  double Worst = 0;
+  for (std::size_t I = 0; I < Default.size(); ++I)
+    Worst = std::max(Worst, distance(Default[I], Looser[I]));
+  EXPECT_LT(Worst, 1e-4); // m, as above
+  oce::InverseDynamics System;
+  EXPECT_THROW(System.setKrylov(-1, 0.5), oce::Error);
+  EXPECT_THROW(System.setKrylov(8, -0.5), oce::Error);
+}
+
 TEST(InverseDynamics, RigidAndFlexibleBodiesMix) {
   // Thesis fig. 8.3: a cylinder pendulum nailed at one end, a flexible
   // cube hanging from its free end.

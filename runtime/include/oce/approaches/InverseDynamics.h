@@ -88,6 +88,11 @@ public:
   /// of the state's size (docs/dynamics.md).
   void setPreconditioning(bool On);
   bool preconditioning() const { return Preconditioning; }
+  /// BDFKrylov: GMRES's largest Krylov subspace and its stopping factor
+  /// (GenericOde::setKrylovDimension, setLinearToleranceFactor; 0 and 0:
+  /// SUNDIALS' 5 and 0.05). On a mass-spring lattice 10 and 0.5 take 25
+  /// to 40 % fewer evaluations at the same accuracy (docs/dynamics.md, S2).
+  void setKrylov(int Dimension, double LinearToleranceFactor);
 
   const std::vector<ID_Body *> &bodies() const { return Bodies; }
   const std::vector<ID_Constraint *> &constraints() const {
@@ -130,6 +135,8 @@ private:
   double Tolerance = 1e-9;
   int MaxOrder = 0;
   bool Preconditioning = false;
+  int KrylovDimension = 0;
+  double LinearToleranceFactor = 0;
   double Now = 0.0;
   bool Started = false;
   std::unique_ptr<GenericOde> Ode;
