@@ -16,11 +16,20 @@
 //
 // Run: oce_cube_bench [--method=adams|bdf|rk5|bdf-krylov] [--tol=1e-6]
 //                     [--order=q] [--stiff] [--seconds=5] [--budget=120]
-//                     [--preconditioner] [n ...]
+//                     [--preconditioner] [--krylov=L] [--linear-tol=F]
+//                     [--save=F] [--reference=F]
+//                     [n ...]
 // (default n: 8 12; --order caps the order of Adams or BDF, 0 = CVODE's).
 // --budget stops a run after that many wall seconds and reports the rate
 // over the frames done. --preconditioner: BDFKrylov's GMRES preconditioned
 // by the lattice's Newton matrix (InverseDynamics::setPreconditioning).
+// --krylov and --linear-tol: BDFKrylov's GMRES dimension and stopping
+// factor (InverseDynamics::setKrylov; 0: SUNDIALS' 5 and 0.05).
+// --save=F writes the nodes' final positions to F.<n> (F.<n>s with
+// --stiff); --reference=F reports the largest difference from those of an
+// earlier run (say, one at a much tighter tolerance). The rates are given
+// with and without the time of the frame callback's own checks (energy,
+// finiteness), which are the benchmark's, not the simulation's.
 //
 //===----------------------------------------------------------------------===//
 
@@ -33,6 +42,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -40,17 +50,25 @@ namespace {
 
 struct Result {
   double StepsPerSecond = 0, StepsPerCpuSecond = 0, Simulated = 0, Wall = 0;
+  /// The same rates without the time of the checks in the frame callback.
+  double SimPerSecond = 0, SimPerCpuSecond = 0;
   double MaxNail = 0, MaxRise = 0, MinDrop = 0;
   long Evaluations = 0, Steps = 0, Krylov = 0, KrylovFails = 0;
   long PrecSetups = 0, PrecSolves = 0;
   bool Finite = true, Finished = true;
   std::string Failure;
+  std::vector<double> Final; ///< the nodes' positions at the end
 };
 
 struct OverBudget {};
 
+struct Krylov {
+  int Dimension = 0;
+  double Factor = 0;
+};
+
 Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
-           bool Stiff, double Budget, int Order, bool Precondition) {
+           bool Stiff, double Budget, int Order, bool Precondition, Krylov Kr) {
   const double K = (Stiff ? 10.0 : 1.0) * 1000.0 * 3.0 / (N - 1);
   const double G = 9.81, Mass = 1.0, Edge = 1.0;
   oce::ID_FBody Cube(Mass, oce::Vector3(0, 0, -Edge),
@@ -62,6 +80,7 @@ Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
   oce::InverseDynamics System;
   System.setIntegrator(Method, Tolerance, Order);
   System.setPreconditioning(Precondition);
+  System.setKrylov(Kr.Dimension, Kr.Factor);
   System.add_body(Cube);
   System.PointToNail(Nail, Corner);
   const double E0 = System.energy();
@@ -74,8 +93,11 @@ Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
                                          Start)
         .count();
   };
+  double CheckWall = 0, CheckCpu = 0;
   try {
     System.simulate(0.0, Seconds, 1e-3, [&](double T) {
+      const std::clock_t CheckCpu0 = std::clock();
+      const double CheckWall0 = Elapsed();
       R.Simulated = T;
       R.MaxNail =
           std::max(R.MaxNail, magnitude(Corner.world() - Nail.position()));
@@ -85,6 +107,8 @@ Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
       for (int I = 0; I < Cube.nodeCount(); ++I)
         if (!Cube.nodePosition(I).eigen().allFinite())
           R.Finite = false;
+      CheckCpu += double(std::clock() - CheckCpu0) / CLOCKS_PER_SEC;
+      CheckWall += Elapsed() - CheckWall0;
       if (!R.Finite || Elapsed() > Budget)
         throw OverBudget();
     });
@@ -99,6 +123,11 @@ Result run(int N, double Seconds, double Tolerance, oce::OdeMethod Method,
   const double Cpu = double(std::clock() - Cpu0) / CLOCKS_PER_SEC;
   R.StepsPerSecond = R.Simulated / 1e-3 / R.Wall;
   R.StepsPerCpuSecond = R.Simulated / 1e-3 / Cpu;
+  R.SimPerSecond = R.Simulated / 1e-3 / (R.Wall - CheckWall);
+  R.SimPerCpuSecond = R.Simulated / 1e-3 / (Cpu - CheckCpu);
+  for (int I = 0; I < Cube.nodeCount(); ++I)
+    for (int C = 0; C < 3; ++C)
+      R.Final.push_back(Cube.nodePosition(I)[C]);
   oce::InverseDynamicsStatistics St = System.statistics();
   R.Evaluations = St.Evaluations;
   R.Steps = St.Integrator.Steps;
@@ -129,6 +158,8 @@ int main(int Argc, char **Argv) {
   double Tolerance = 1e-6, Seconds = 5.0, Budget = 120.0;
   int Order = 0;
   bool Stiff = false, Precondition = false;
+  Krylov Kr;
+  std::string SaveTo, Reference; // final positions, one file per n
   oce::OdeMethod Method = oce::OdeMethod::Adams;
   for (int I = 1; I < Argc; ++I) {
     std::string A = Argv[I];
@@ -142,34 +173,44 @@ int main(int Argc, char **Argv) {
       Budget = std::atof(A.c_str() + 9);
     else if (A.rfind("--order=", 0) == 0)
       Order = std::atoi(A.c_str() + 8);
+    else if (A.rfind("--krylov=", 0) == 0)
+      Kr.Dimension = std::atoi(A.c_str() + 9);
+    else if (A.rfind("--linear-tol=", 0) == 0)
+      Kr.Factor = std::atof(A.c_str() + 13);
     else if (A == "--stiff")
       Stiff = true;
     else if (A == "--preconditioner")
       Precondition = true;
+    else if (A.rfind("--save=", 0) == 0)
+      SaveTo = A.substr(7);
+    else if (A.rfind("--reference=", 0) == 0)
+      Reference = A.substr(12);
     else
       Sizes.push_back(std::atoi(A.c_str()));
   }
   if (Sizes.empty())
     Sizes = {8, 12};
   std::printf("method %s, tolerance %g, max order %d, %s springs, %g s of "
-              "frames%s\n",
+              "frames, Krylov dimension %d, linear tolerance factor %g%s\n",
               oce::methodName(Method), Tolerance, Order,
-              Stiff ? "10x stiff" : "base", Seconds,
+              Stiff ? "10x stiff" : "base", Seconds, Kr.Dimension, Kr.Factor,
               Method == oce::OdeMethod::BDFKrylov
                   ? (Precondition ? ", preconditioned" : ", no preconditioner")
                   : "");
-  std::printf("%4s %9s %9s %9s %10s %10s %11s %10s %11s %11s  %s\n", "n", "k",
-              "steps/s", "(CPU)", "simulated", "ODE steps", "evaluations",
-              "max nail", "max dE/mgL", "min dE/mgL", "stable");
+  std::printf("%4s %9s %9s %9s %9s %9s %10s %10s %11s %10s %11s %11s  %s\n",
+              "n", "k", "steps/s", "(CPU)", "no checks", "(CPU)", "simulated",
+              "ODE steps", "evaluations", "max nail", "max dE/mgL",
+              "min dE/mgL", "stable");
   for (int N : Sizes) {
     const double K = (Stiff ? 10.0 : 1.0) * 1000.0 * 3.0 / (N - 1);
-    Result R =
-        run(N, Seconds, Tolerance, Method, Stiff, Budget, Order, Precondition);
+    Result R = run(N, Seconds, Tolerance, Method, Stiff, Budget, Order,
+                   Precondition, Kr);
     bool Stable = R.Finished && R.Finite && R.MaxRise <= 0.01;
-    std::printf("%4d %9.2f %9.0f %9.0f %9.3fs %10ld %11ld %10.1e %11.2e "
-                "%11.2e  %s",
-                N, K, R.StepsPerSecond, R.StepsPerCpuSecond, R.Simulated,
-                R.Steps, R.Evaluations, R.MaxNail, R.MaxRise, R.MinDrop,
+    std::printf("%4d %9.2f %9.0f %9.0f %9.0f %9.0f %9.3fs %10ld %11ld %10.1e "
+                "%11.2e %11.2e  %s",
+                N, K, R.StepsPerSecond, R.StepsPerCpuSecond, R.SimPerSecond,
+                R.SimPerCpuSecond, R.Simulated, R.Steps, R.Evaluations,
+                R.MaxNail, R.MaxRise, R.MinDrop,
                 Stable ? "yes" : (R.Finished ? "no" : "did not finish"));
     if (Method == oce::OdeMethod::BDFKrylov)
       std::printf(" [GMRES iterations %ld, failures %ld; preconditioner "
@@ -177,6 +218,24 @@ int main(int Argc, char **Argv) {
                   R.Krylov, R.KrylovFails, R.PrecSetups, R.PrecSolves);
     if (!R.Failure.empty())
       std::printf(" (%s)", R.Failure.c_str());
+    const std::string Suffix = "." + std::to_string(N) + (Stiff ? "s" : "");
+    if (!SaveTo.empty()) {
+      std::ofstream Out(SaveTo + Suffix);
+      Out.precision(17);
+      for (double V : R.Final)
+        Out << V << "\n";
+    }
+    if (!Reference.empty()) {
+      std::ifstream In(Reference + Suffix);
+      double V = 0, Max = 0;
+      std::size_t K = 0;
+      while (In >> V && K < R.Final.size())
+        Max = std::max(Max, std::fabs(V - R.Final[K++]));
+      if (K == R.Final.size())
+        std::printf(" [largest difference from the reference %.1e m]", Max);
+      else
+        std::printf(" [no reference in %s]", (Reference + Suffix).c_str());
+    }
     std::printf("\n");
     std::fflush(stdout);
   }
