@@ -454,11 +454,13 @@ TEST(InverseDynamics, PreconditionedLatticeAgreesWithTheUnpreconditioned) {
   EXPECT_LT(Worst, 1e-4); // m, of a cube that swung about 0.5 m
 }
 
-TEST(InverseDynamics, LooserKrylovSettingsKeepTheLatticesMotion) {
+TEST(InverseDynamics, LooserKrylovSettingsKeepTheLatticesAccuracy) {
   // The cube above, unpreconditioned: GMRES with a Krylov dimension of 8
   // stopping at 0.5 of Newton's tolerance (setKrylov) takes fewer
-  // evaluations than SUNDIALS' 5 and 0.05, for the same motion.
-  auto Run = [](int Dimension, double Factor, std::vector<Vector3> &Nodes) {
+  // evaluations than SUNDIALS' 5 and 0.05, and is as close to a reference
+  // (Dormand-Prince at 1e-10).
+  auto Run = [](oce::OdeMethod Method, double Tol, int Dimension, double Factor,
+                std::vector<Vector3> &Nodes) {
     oce::ID_FBody Cube(1.0, Vector3(0, 0, -1), Vector3(1, 1, 0), 5, 5, 5,
                        3000.0 / 4);
     oce::Field_Force Gravity(Vector3(0, 0, -G));
@@ -466,7 +468,7 @@ TEST(InverseDynamics, LooserKrylovSettingsKeepTheLatticesMotion) {
     oce::ID_Nail Pin(Vector3(0, 0, 0));
     oce::ID_Point Corner(Vector3(0, 0, 0), Cube);
     oce::InverseDynamics System;
-    System.setIntegrator(oce::OdeMethod::BDFKrylov, 1e-6, 2);
+    System.setIntegrator(Method, Tol, 2);
     System.setKrylov(Dimension, Factor);
     System.add_body(Cube);
     System.PointToNail(Pin, Corner);
@@ -482,14 +484,22 @@ TEST(InverseDynamics, LooserKrylovSettingsKeepTheLatticesMotion) {
       Nodes.push_back(Cube.nodePosition(I));
     return System.statistics().Evaluations;
   };
-  std::vector<Vector3> Default, Looser;
-  const long Before = Run(0, 0.0, Default);
-  const long After = Run(8, 0.5, Looser);
+  auto Worst = [](const std::vector<Vector3> &A,
+                  const std::vector<Vector3> &B) {
+    double W = 0;
+    for (std::size_t I = 0; I < A.size(); ++I)
+      W = std::max(W, distance(A[I], B[I]));
+    return W;
+  };
+  std::vector<Vector3> Reference, Default, Looser;
+  Run(oce::OdeMethod::RungeKutta5, 1e-10, 0, 0.0, Reference);
+  const long Before = Run(oce::OdeMethod::BDFKrylov, 1e-6, 0, 0.0, Default);
+  const long After = Run(oce::OdeMethod::BDFKrylov, 1e-6, 8, 0.5, Looser);
   EXPECT_LT(After, Before);
-  double Worst = 0;
-  for (std::size_t I = 0; I < Default.size(); ++I)
-    Worst = std::max(Worst, distance(Default[I], Looser[I]));
-  EXPECT_LT(Worst, 1e-4); // m, as above
+  const double ErrorBefore = Worst(Default, Reference),
+               ErrorAfter = Worst(Looser, Reference);
+  EXPECT_LT(ErrorAfter, std::max(2 * ErrorBefore, 1e-5))
+      << ErrorAfter << " m against " << ErrorBefore << " m";
   oce::InverseDynamics System;
   EXPECT_THROW(System.setKrylov(-1, 0.5), oce::Error);
   EXPECT_THROW(System.setKrylov(8, -0.5), oce::Error);
