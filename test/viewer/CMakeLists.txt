@@ -10,15 +10,25 @@ add_test(NAME viewer.sample COMMAND oce_viewer_sample ${_page})
 set_tests_properties(viewer.sample PROPERTIES FIXTURES_SETUP viewer_page
                                               LABELS viewer)
 
-find_program(OCE_CHROMIUM NAMES chromium chromium-browser
+find_program(OCE_CHROMIUM NAMES chromium chromium-browser REQUIRED
              DOC "Chromium, for the HTML viewer's browser test")
-if(OCE_CHROMIUM)
-  add_test(NAME viewer.browser
-           COMMAND ${OCE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_browser.mjs
-                   ${OCE_CHROMIUM} ${OCE_VIEWER_DIR} ${_page})
-  set_tests_properties(viewer.browser PROPERTIES
-    FIXTURES_REQUIRED viewer_page LABELS "viewer;viewer.browser" TIMEOUT 120)
-else()
-  message(WARNING "chromium not found: the HTML viewer's browser test is not "
-                  "run (scripts/install-deps.sh installs it)")
-endif()
+add_test(NAME viewer.browser
+         COMMAND ${OCE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_browser.mjs
+                 ${OCE_CHROMIUM} ${OCE_VIEWER_DIR} ${_page})
+set_tests_properties(viewer.browser PROPERTIES
+  FIXTURES_REQUIRED viewer_page LABELS "viewer;viewer.browser" TIMEOUT 120)
+
+# A recorded sample in the viewer: the flagship sample's own page, written by
+# its --pictures run, loads, plays, and its ball moves on the screen.
+set(_sample_dir ${CMAKE_CURRENT_BINARY_DIR}/ball_off_table)
+add_test(NAME viewer.sample_page
+         COMMAND ball_off_table --pictures=${_sample_dir})
+set_tests_properties(viewer.sample_page PROPERTIES
+  FIXTURES_SETUP viewer_sample_page LABELS viewer)
+add_test(NAME viewer.browser_sample
+         COMMAND ${OCE_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/sample_browser.mjs
+                 ${OCE_CHROMIUM} ${OCE_VIEWER_DIR}
+                 ${_sample_dir}/ball_off_table.html)
+set_tests_properties(viewer.browser_sample PROPERTIES
+  FIXTURES_REQUIRED viewer_sample_page LABELS "viewer;viewer.browser"
+  TIMEOUT 120)

@@ -3,6 +3,7 @@
 
 #include "oce/core/Error.h"
 #include "oce/render/Gltf.h"
+#include "oce/render/HtmlViewer.h"
 #include "oce/render/PovRay.h"
 
 #include <filesystem>
@@ -48,6 +49,8 @@ void RunPictures::frameNow(double T) {
   if (Rec->frameCount() && T <= Last)
     return; // already recorded
   Rec->record(T);
+  if (!Series.columns().empty())
+    Series.record(T);
   Last = T;
   Next = T + 1.0 / FramesPerSecond;
 }
@@ -64,7 +67,15 @@ std::size_t RunPictures::finish() {
     throw Error("--pictures: cannot create '" + Directory +
                 "/pov': " + Ec.message());
   const Recording &Run = Rec->recording();
-  writeGltf(Directory + "/" + Name + ".gltf", Run);
+  const std::string Stem = Directory + "/" + Name;
+  const std::string Scene = gltfDocument(Run);
+  writeGltf(Stem + ".gltf", Run);
+  const bool Plots = !Series.columns().empty();
+  ViewerOptions Viewer;
+  Viewer.Title = Name;
+  writeHtmlViewer(Stem + ".html", Scene, Plots ? &Series : nullptr, Viewer);
+  if (Plots)
+    Series.writeCsv(Stem + ".csv");
   writePovFrames(Directory + "/pov", Name, Run);
   std::cerr << Name << ": " << Run.Frames.size() << " frames written to "
             << Directory << "\n";

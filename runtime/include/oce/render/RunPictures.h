@@ -4,6 +4,9 @@
 // `--pictures=DIR` on its command line it records its scene at up to
 // FramesPerSecond frames per simulated second and, at finish(), writes
 //   DIR/NAME.gltf            the animated glTF 2.0 scene
+//   DIR/NAME.html            the HTML viewer playing it (and plotting the
+//                            series, if the program gave columns)
+//   DIR/NAME.csv             the series, if any
 //   DIR/pov/NAME_NNNN.pov    a POV-Ray scene per frame
 // which cmake/RenderPictures.cmake traces to PNG frames, a video and a
 // still. Without the option it does nothing and costs nothing.
@@ -13,6 +16,7 @@
 #define OCE_RENDER_RUNPICTURES_H
 
 #include "oce/render/Recorder.h"
+#include "oce/render/TimeSeries.h"
 
 #include <memory>
 #include <string>
@@ -30,6 +34,9 @@ public:
   /// What to record (both must outlive this object); \p View nullptr
   /// frames the whole run.
   void watch(OCE_Object &Scene, Camera *View = nullptr);
+  /// Values recorded at the same frames, plotted by the viewer: add columns
+  /// (TimeSeries::add) before the first frame.
+  TimeSeries &series() { return Series; }
   /// The canvas's settings (force arrows' scale), when enabled.
   Canvas *canvas() { return Rec ? &Rec->canvas() : nullptr; }
 
@@ -47,6 +54,7 @@ private:
   double FramesPerSecond = 25.0;
   double Next = -1e300, Last = 0;
   std::unique_ptr<Recorder> Rec;
+  TimeSeries Series;
 };
 
 } // namespace oce
