@@ -21,6 +21,14 @@ function(oce_sample_pictures name)
     USES_TERMINAL
     COMMENT "Pictures of ${name}: POV-Ray frames, a video and a still")
   add_dependencies(pictures pictures-${name})
+  # CI: the sample records its pictures (glTF, viewer page, POV-Ray scenes)
+  # and still passes its own checks.
+  set(out ${PROJECT_BINARY_DIR}/pictures-test/${name})
+  add_test(NAME pictures.record.${name}
+           COMMAND sh -c "rm -rf '${out}' && \"$0\" \"$@\" --pictures='${out}' && test -s '${out}/${name}.gltf' && test -s '${out}/${name}.html' && test -s '${out}/pov/${name}_0000.pov'"
+                   $<TARGET_FILE:${name}> ${arg_ARGS}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  set_tests_properties(pictures.record.${name} PROPERTIES LABELS pictures)
 endfunction()
 
 add_subdirectory(ball_off_table)

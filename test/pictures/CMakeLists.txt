@@ -17,3 +17,14 @@ endfunction()
 oce_check_frames(rigid_assembly "0;60;120" "ID_Box 'box'=blue"
                  "ID_Cylinder 'cylinder'=orange" "ID_Sphere 'sphere'=red")
 oce_check_frames(pendulum_flexible "0;50;99" "ID_Cylinder 'cylinder'=orange")
+
+# The pictures target's whole pipeline (run, trace, video, still) on the
+# flagship sample, at a small size.
+find_program(OCE_FFMPEG ffmpeg REQUIRED)
+find_program(OCE_FFPROBE ffprobe REQUIRED)
+add_test(NAME pictures.pipeline
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:ball_off_table>
+          -DNAME=ball_off_table -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pipeline
+          -DPOVRAY=${OCE_POVRAY} -DFFMPEG=${OCE_FFMPEG} -DFFPROBE=${OCE_FFPROBE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPipeline.cmake)
+set_tests_properties(pictures.pipeline PROPERTIES LABELS "pictures")
