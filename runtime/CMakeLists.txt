@@ -35,6 +35,7 @@ add_library(oce_runtime
   src/render/Canvas.cpp
   src/render/Gltf.cpp
   src/render/HtmlViewer.cpp
+  src/render/JsonString.cpp
   src/render/PovRay.cpp
   src/render/ProgressBar.cpp
   src/render/Recorder.cpp

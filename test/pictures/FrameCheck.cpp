@@ -10,6 +10,7 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "../unit/render/GltfReading.h"
 #include "../unit/render/PpmImage.h"
 #include "oce/render/Canvas.h"
 
@@ -23,17 +24,6 @@
 
 namespace {
 
-std::vector<float> floats(const tinygltf::Model &M, int A) {
-  const tinygltf::Accessor &Acc = M.accessors.at(A);
-  const tinygltf::BufferView &V = M.bufferViews.at(Acc.bufferView);
-  const unsigned char *P =
-      M.buffers.at(V.buffer).data.data() + V.byteOffset + Acc.byteOffset;
-  std::vector<float> Out(Acc.count *
-                         tinygltf::GetNumComponentsInType(Acc.type));
-  std::memcpy(Out.data(), P, Out.size() * sizeof(float));
-  return Out;
-}
-
 int nodeNamed(const tinygltf::Model &M, const std::string &Name) {
   for (std::size_t I = 0; I < M.nodes.size(); ++I)
     if (M.nodes[I].name == Name)
@@ -46,8 +36,8 @@ std::vector<double> track(const tinygltf::Model &M, int Node,
                           const std::string &Path, int F, int Width) {
   for (const tinygltf::AnimationChannel &C : M.animations.at(0).channels)
     if (C.target_node == Node && C.target_path == Path) {
-      std::vector<float> V =
-          floats(M, M.animations[0].samplers.at(C.sampler).output);
+      std::vector<float> V = oce::testing::gltfFloats(
+          M, M.animations[0].samplers.at(C.sampler).output);
       return std::vector<double>(V.begin() + F * Width,
                                  V.begin() + (F + 1) * Width);
     }

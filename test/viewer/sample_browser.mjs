@@ -7,17 +7,16 @@
 // error, show the ball at the start and at the end, the ball must have moved
 // right on the screen, playing must advance the time and change the
 // picture, and the plot must draw. Exits non-zero if a check fails.
-import { createRequire } from 'node:module';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+
+import { changed, launchBrowser } from './browser.mjs';
 
 const [chromiumPath, viewerDir, pagePath] = process.argv.slice(2);
 if (!pagePath) {
   console.error('usage: node sample_browser.mjs <chromium> <viewer dir> <page.html>');
   process.exit(2);
 }
-const require = createRequire(path.join(path.resolve(viewerDir), 'package.json'));
-const { chromium } = require('playwright-core');
 
 let failures = 0;
 function check(condition, what, detail = '') {
@@ -53,20 +52,7 @@ function readPicture(selector) {
   return { width, height, differing, red, redX: red ? redX / red : NaN, grid };
 }
 
-function changed(a, b) {
-  let n = 0;
-  for (let i = 0; i < a.grid.length; i += 3)
-    if (Math.abs(a.grid[i] - b.grid[i]) + Math.abs(a.grid[i + 1] - b.grid[i + 1]) +
-        Math.abs(a.grid[i + 2] - b.grid[i + 2]) > 24) n += 1;
-  return n;
-}
-
-const browser = await chromium.launch({
-  executablePath: chromiumPath,
-  headless: true,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader',
-         '--enable-unsafe-swiftshader'],
-});
+const browser = await launchBrowser(chromiumPath, viewerDir);
 try {
   const page = await browser.newPage({ viewport: { width: 1000, height: 720 } });
   const errors = [];

@@ -7,18 +7,16 @@
 // from t = 1 s (STEP), a camera at z = 5 with a vertical field of view of
 // 0.8 rad, and a series of x [m] and v [m/s]. Exits non-zero on the first
 // check that fails.
-import { createRequire } from 'node:module';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
+
+import { changed, launchBrowser } from './browser.mjs';
 
 const [chromiumPath, viewerDir, pagePath] = process.argv.slice(2);
 if (!pagePath) {
   console.error('usage: node viewer_browser.mjs <chromium> <viewer dir> <page.html>');
   process.exit(2);
 }
-// playwright-core is one of the viewer's npm packages.
-const require = createRequire(path.join(path.resolve(viewerDir), 'package.json'));
-const { chromium } = require('playwright-core');
 
 const DURATION = 2;
 const CAMERA_DISTANCE = 5;
@@ -65,22 +63,7 @@ function readPicture(canvasSelector) {
   return { width, height, background, differing, red, redX: redX / red, green, grid };
 }
 
-/// How many grid samples of two pictures differ.
-function changed(a, b) {
-  let n = 0;
-  for (let i = 0; i < a.grid.length; i += 3)
-    if (Math.abs(a.grid[i] - b.grid[i]) + Math.abs(a.grid[i + 1] - b.grid[i + 1]) +
-        Math.abs(a.grid[i + 2] - b.grid[i + 2]) > 24) n += 1;
-  return n;
-}
-
-const browser = await chromium.launch({
-  executablePath: chromiumPath,
-  headless: true,
-  // No GPU here: WebGL on SwiftShader, Chromium's software renderer.
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader',
-         '--enable-unsafe-swiftshader'],
-});
+const browser = await launchBrowser(chromiumPath, viewerDir);
 try {
   const page = await browser.newPage({ viewport: { width: 1000, height: 720 } });
   const errors = [];

@@ -3,6 +3,7 @@
 #include "oce/render/HtmlViewer.h"
 
 #include "HtmlViewerAssets.h"
+#include "JsonString.h"
 
 #include <algorithm>
 #include <cctype>
@@ -47,24 +48,6 @@ void writeScriptSafe(std::ostream &Out, const std::string &Json) {
        From = At + 1)
     Out.write(Json.data() + From, At - From) << "\\u003c";
   Out.write(Json.data() + From, Json.size() - From);
-}
-
-std::string jsonString(const std::string &S) {
-  std::string J = "\"";
-  for (char C : S) {
-    unsigned char U = static_cast<unsigned char>(C);
-    if (C == '"' || C == '\\') {
-      J += '\\';
-      J += C;
-    } else if (U < 0x20) {
-      char Buffer[8];
-      std::snprintf(Buffer, sizeof Buffer, "\\u%04x", U);
-      J += Buffer;
-    } else {
-      J += C;
-    }
-  }
-  return J + "\"";
 }
 
 /// The string value after the key at \p KeyEnd (just past its closing

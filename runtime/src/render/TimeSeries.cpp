@@ -2,6 +2,8 @@
 
 #include "oce/render/TimeSeries.h"
 
+#include "JsonString.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -74,24 +76,6 @@ std::string csvField(const std::string &S) {
   for (char C : S)
     Q += C == '"' ? std::string("\"\"") : std::string(1, C);
   return Q + "\"";
-}
-
-std::string jsonString(const std::string &S) {
-  std::string J = "\"";
-  for (char C : S) {
-    unsigned char U = static_cast<unsigned char>(C);
-    if (C == '"' || C == '\\') {
-      J += '\\';
-      J += C;
-    } else if (U < 0x20) {
-      char Buffer[8];
-      std::snprintf(Buffer, sizeof Buffer, "\\u%04x", U);
-      J += Buffer;
-    } else {
-      J += C;
-    }
-  }
-  return J + "\"";
 }
 
 std::string jsonNumber(double V) {

@@ -1,6 +1,7 @@
 //===- GltfTest.cpp - The animated glTF read back with tinygltf -----------===//
 
 #include "oce/render/Gltf.h"
+#include "GltfReading.h"
 #include "oce/mathspec/FlexibleBody.h"
 #include "oce/mathspec/RigidBody.h"
 #include "oce/render/Camera.h"
@@ -26,18 +27,6 @@ tinygltf::Model parse(const std::string &Doc) {
   EXPECT_TRUE(Ok) << Err;
   EXPECT_EQ(Warn, "");
   return M;
-}
-
-// The floats of accessor \p A (tightly packed, as the writer makes them).
-std::vector<float> floats(const tinygltf::Model &M, int A) {
-  const tinygltf::Accessor &Acc = M.accessors.at(A);
-  const tinygltf::BufferView &V = M.bufferViews.at(Acc.bufferView);
-  const unsigned char *P =
-      M.buffers.at(V.buffer).data.data() + V.byteOffset + Acc.byteOffset;
-  std::vector<float> Out(Acc.count *
-                         tinygltf::GetNumComponentsInType(Acc.type));
-  std::memcpy(Out.data(), P, Out.size() * sizeof(float));
-  return Out;
 }
 
 const tinygltf::Node &named(const tinygltf::Model &M, const std::string &N) {
@@ -100,8 +89,9 @@ TEST(Gltf, ReadsBackAsAnAnimatedScene) {
       continue;
     SawTranslation = true;
     const tinygltf::AnimationSampler &Smp = A.samplers.at(C.sampler);
-    EXPECT_EQ(floats(M, Smp.input), (std::vector<float>{0.0f, 0.5f, 1.0f}));
-    EXPECT_EQ(floats(M, Smp.output),
+    EXPECT_EQ(oce::testing::gltfFloats(M, Smp.input),
+              (std::vector<float>{0.0f, 0.5f, 1.0f}));
+    EXPECT_EQ(oce::testing::gltfFloats(M, Smp.output),
               (std::vector<float>{0, 0, 0, 1, 0, 0, 2, 0, 0}));
   }
   EXPECT_TRUE(SawTranslation);
@@ -115,7 +105,7 @@ TEST(Gltf, ReadsBackAsAnAnimatedScene) {
     if (C.target_path == "weights") {
       SawWeights = true;
       EXPECT_EQ(A.samplers.at(C.sampler).interpolation, "STEP");
-      EXPECT_EQ(floats(M, A.samplers.at(C.sampler).output),
+      EXPECT_EQ(oce::testing::gltfFloats(M, A.samplers.at(C.sampler).output),
                 (std::vector<float>{0, 0, 1, 0, 0, 1}));
     }
   EXPECT_TRUE(SawWeights);
