@@ -22,6 +22,8 @@ packages=(
   # pictures of a run: POV-Ray renders the frames, ffmpeg makes the video,
   # tinygltf writes glTF, Chromium plays the HTML viewer in its test
   povray ffmpeg libtinygltf-dev chromium
+  # Blender opens a run's glTF in a test (its importer needs numpy)
+  blender python3-numpy
 )
 
 # The HTML viewer's npm packages (below) need npm; Debian's if there is none.

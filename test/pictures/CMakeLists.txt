@@ -28,3 +28,13 @@ add_test(NAME pictures.pipeline
           -DPOVRAY=${OCE_POVRAY} -DFFMPEG=${OCE_FFMPEG} -DFFPROBE=${OCE_FFPROBE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckPipeline.cmake)
 set_tests_properties(pictures.pipeline PROPERTIES LABELS "pictures")
+
+# Blender opens a recorded run (the rigid assembly's glTF) and animates each
+# body where the file puts it (blender_check.py).
+find_program(OCE_BLENDER blender REQUIRED)
+set(_blender_run ${CMAKE_CURRENT_BINARY_DIR}/blender/rigid_assembly)
+add_test(NAME pictures.blender
+  COMMAND sh -c "rm -rf '${_blender_run}' && \"$0\" --pictures='${_blender_run}' > /dev/null && \"$1\" -b --python '${CMAKE_CURRENT_SOURCE_DIR}/blender_check.py' -- '${_blender_run}/rigid_assembly.gltf'"
+          $<TARGET_FILE:rigid_assembly> ${OCE_BLENDER})
+set_tests_properties(pictures.blender PROPERTIES LABELS "pictures"
+  TIMEOUT 300)
