@@ -400,6 +400,31 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
   DY.resize(Y.size());
   for (std::size_t I = 0; I < Bodies.size(); ++I)
     Bodies[I]->derivative(DY.data() + Offsets[I]);
+  if (!DY.allFinite())
+    throwNonFinite(T, Y, DY);
+}
+
+void InverseDynamics::throwNonFinite(double T, const Eigen::VectorXd &Y,
+                                     const Eigen::VectorXd &DY) const {
+  // The first variable that is not finite, in the state or its rate: which
+  // body, which variable, and whether the state was already bad.
+  for (std::size_t B = 0; B < Bodies.size(); ++B)
+    for (int I = 0; I < Bodies[B]->stateSize(); ++I) {
+      const Eigen::Index K = Offsets[B] + I;
+      const bool InState = !std::isfinite(Y[K]);
+      if (!InState && std::isfinite(DY[K]))
+        continue;
+      const double V = InState ? Y[K] : DY[K];
+      throw NonFiniteStateError(
+          "InverseDynamics: at t = " + std::to_string(T) + " s, " +
+          (InState ? "the state of " : "the rate of change of ") +
+          Bodies[B]->describe() + "'s " + Bodies[B]->stateName(I) + " is " +
+          (std::isnan(V) ? "NaN" : "infinite") +
+          (InState ? ""
+                   : " (a force, a torque or a constraint force on it "
+                     "is not finite)") +
+          "; the simulation is stopped");
+    }
 }
 
 bool InverseDynamics::setupPreconditioner(

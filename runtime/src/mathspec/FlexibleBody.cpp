@@ -70,6 +70,16 @@ ID_FlexibleBody::ID_FlexibleBody(double M, PositionFunction Position, int U,
             });
 }
 
+std::string ID_FlexibleBody::stateName(int I) const {
+  if (I < 0 || I >= stateSize())
+    return ID_Body::stateName(I);
+  const int N = I / 6, K = I % 6;
+  const int Ni = N % Nu, Nj = (N / Nu) % Nv, Nk = N / (Nu * Nv);
+  return "node " + std::to_string(N) + " (" + std::to_string(Ni) + ", " +
+         std::to_string(Nj) + ", " + std::to_string(Nk) + ") " +
+         (K < 3 ? "position " : "momentum ") + "xyz"[K % 3];
+}
+
 void ID_FlexibleBody::writeState(double *Y) const {
   for (std::size_t N = 0; N < X.size(); ++N)
     for (int K = 0; K < 3; ++K) {

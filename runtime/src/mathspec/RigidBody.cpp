@@ -67,6 +67,16 @@ void ID_RigidBody::writeState(double *Y) const {
   Y[6] = Q.z();
 }
 
+std::string ID_RigidBody::stateName(int I) const {
+  static const char *const Names[13] = {
+      "position x",        "position y",         "position z",
+      "orientation w",     "orientation x",      "orientation y",
+      "orientation z",     "momentum x",         "momentum y",
+      "momentum z",        "angular momentum x", "angular momentum y",
+      "angular momentum z"};
+  return I >= 0 && I < 13 ? Names[I] : ID_Body::stateName(I);
+}
+
 void ID_RigidBody::readState(const double *Y) {
   X = Vector3(Y[0], Y[1], Y[2]);
   // The integrated quaternion drifts off unit length: use its direction.

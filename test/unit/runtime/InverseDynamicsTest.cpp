@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 namespace {
@@ -540,6 +541,51 @@ TEST(InverseDynamics, BadSetUpIsAnError) {
   EXPECT_THROW(System.simulate(0, 1, 0.1), oce::Error);
   EXPECT_THROW(oce::ID_Sphere(-1.0, 0.1, Vector3()), oce::Error);
   EXPECT_THROW(System.add_body(A), oce::Error);
+}
+
+} // namespace
+
+namespace {
+
+// A force that turns NaN at t = 0.3 s: the run must stop there, naming the
+// time, the body and the variable, not carry on with garbage.
+TEST(InverseDynamics, NonFiniteForceStopsTheRunNamingTimeBodyAndVariable) {
+  oce::ID_Sphere Ball(1.0, 0.1, Vector3(0, 0, 0));
+  Ball.setName("ball");
+  oce::ID_Point Centre(Vector3(0, 0, 0), Ball);
+  oce::Point_force Push(Centre, [](double T) {
+    return T < 0.3 ? Vector3(0, 1, 0) : Vector3(0, std::nan(""), 0);
+  });
+  Ball.add_force(Push);
+  oce::InverseDynamics System;
+  System.add_body(Ball);
+  double LastFrame = -1;
+  try {
+    System.simulate(0.0, 1.0, 0.01, [&](double T) { LastFrame = T; });
+    FAIL() << "no error";
+  } catch (const oce::NonFiniteStateError &E) {
+    const std::string M = E.what();
+    std::cout << "the message: " << M << "\n";
+    EXPECT_NE(M.find("ID_Sphere 'ball'"), std::string::npos) << M;
+    EXPECT_NE(M.find("momentum y"), std::string::npos) << M;
+    EXPECT_NE(M.find("NaN"), std::string::npos) << M;
+    // The time named is where the force went bad (an evaluation just past
+    // 0.3 s), and no frame after it was drawn.
+    const double At = std::stod(M.substr(M.find("t = ") + 4));
+    EXPECT_GE(At, 0.3);
+    EXPECT_LT(At, 0.32);
+    EXPECT_LT(LastFrame, 0.3 + 1e-12);
+  }
+}
+
+TEST(InverseDynamics, StateNamesSayWhichVariable) {
+  oce::ID_Box Brick(1.0, Vector3(1, 1, 1), Vector3(0, 0, 0));
+  EXPECT_EQ(Brick.stateName(0), "position x");
+  EXPECT_EQ(Brick.stateName(8), "momentum y");
+  EXPECT_EQ(Brick.stateName(12), "angular momentum z");
+  oce::ID_FBody Jelly(1.0, Vector3(0, 0, 0), Vector3(1, 1, 1), 2, 3, 4);
+  // Node 7 is (1, 0, 1) on a 2 x 3 lattice; its fifth value is momentum y.
+  EXPECT_EQ(Jelly.stateName(6 * 7 + 4), "node 7 (1, 0, 1) momentum y");
 }
 
 } // namespace

@@ -47,6 +47,13 @@ struct InverseDynamicsStatistics {
   OdeStatistics Integrator; ///< the ODE layer's counts
 };
 
+/// A state variable or its rate became NaN or infinite: the message names
+/// the time, the body and the variable.
+class NonFiniteStateError : public Error {
+public:
+  using Error::Error;
+};
+
 class InverseDynamics : public OCE_Object {
 public:
   using FrameFunction = std::function<void(double T)>;
@@ -120,6 +127,8 @@ private:
   void prepare();
   void readState(const Eigen::VectorXd &Y) const;
   void evaluate(double T, const Eigen::VectorXd &Y, Eigen::VectorXd &DY);
+  [[noreturn]] void throwNonFinite(double T, const Eigen::VectorXd &Y,
+                                   const Eigen::VectorXd &DY) const;
   bool setupPreconditioner(const Eigen::Ref<const Eigen::VectorXd> &Y,
                            bool JacobianOk, double Gamma);
   void solvePreconditioner(const Eigen::Ref<const Eigen::VectorXd> &R,

@@ -121,6 +121,10 @@ public:
 
   // The engine's protocol.
   virtual int stateSize() const = 0;
+  /// What state variable \p I is, for messages ("momentum y").
+  virtual std::string stateName(int I) const {
+    return "state[" + std::to_string(I) + "]";
+  }
   virtual void writeState(double *Y) const = 0;
   virtual void readState(const double *Y) = 0;
   /// Clears the forces and applies the external ones at time T.

@@ -58,6 +58,8 @@ public:
   double damping() const { return Damping; }
 
   int stateSize() const override { return 6 * nodeCount(); }
+  /// "node 12 (i, j, k) position x", "... momentum z".
+  std::string stateName(int I) const override;
   void writeState(double *Y) const override;
   void readState(const double *Y) override;
   void computeExternalForces(double T) override;

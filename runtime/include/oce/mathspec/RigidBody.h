@@ -78,6 +78,8 @@ public:
   int stateSize() const override { return 13; }
   void writeState(double *Y) const override;
   void readState(const double *Y) override;
+  /// x y z, the quaternion w x y z, momentum x y z, angular momentum x y z.
+  std::string stateName(int I) const override;
   void computeExternalForces(double T) override;
   void derivative(double *DY) const override;
 
