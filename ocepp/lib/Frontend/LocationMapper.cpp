@@ -11,7 +11,14 @@ namespace ocepp {
 
 bool LocationMapper::isMainFile(clang::FileID FID,
                                 const clang::SourceManager &SM) const {
-  return FID.isValid() && FID == SM.getMainFileID();
+  if (FID.isInvalid())
+    return false;
+  if (FID == SM.getMainFileID())
+    return true;
+  // The .oce file included again (an include cycle) is read from the same
+  // lowered buffer, so its offsets go through the source map too.
+  const clang::FileEntry *Main = SM.getFileEntryForID(SM.getMainFileID());
+  return Main && SM.getFileEntryForID(FID) == Main;
 }
 
 Location LocationMapper::locate(clang::SourceLocation Loc,
