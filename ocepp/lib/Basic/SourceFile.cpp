@@ -14,6 +14,13 @@ std::vector<unsigned> computeLineStarts(llvm::StringRef Text) {
   return Starts;
 }
 
+std::string normalizeLoneCarriageReturns(std::string Text) {
+  for (size_t I = 0, E = Text.size(); I != E; ++I)
+    if (Text[I] == '\r' && (I + 1 == E || Text[I + 1] != '\n'))
+      Text[I] = '\n';
+  return Text;
+}
+
 SourceFile::SourceFile(std::string Name, std::string Text)
     : Name(std::move(Name)), Text(std::move(Text)),
       LineStarts(computeLineStarts(this->Text)) {}

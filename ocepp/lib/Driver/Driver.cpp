@@ -53,7 +53,8 @@ std::optional<SourceFile> loadInput(const std::string &Path,
                  {Path, Buffer.getError().message()});
     return std::nullopt;
   }
-  return SourceFile(Path, (*Buffer)->getBuffer().str());
+  return SourceFile(Path,
+                    normalizeLoneCarriageReturns((*Buffer)->getBuffer().str()));
 }
 
 std::string defaultOutput(const std::string &Input, llvm::StringRef Extension) {

@@ -49,6 +49,11 @@ private:
 /// Splits \p Text into line-start offsets (after each '\n').
 std::vector<unsigned> computeLineStarts(llvm::StringRef Text);
 
+/// \p Text with each CR that no LF follows (an old Mac line end) replaced by
+/// LF. Clang ends a line at such a CR; ocepp's stages count LFs, so the file
+/// is read this way for both to agree on every line and column.
+std::string normalizeLoneCarriageReturns(std::string Text);
+
 } // namespace ocepp
 
 #endif // OCEPP_BASIC_SOURCEFILE_H
