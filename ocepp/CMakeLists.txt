@@ -32,6 +32,7 @@ add_library(ocepp_lib STATIC
   lib/Verify/Verifier.cpp
   lib/Driver/DiagnosticOutput.cpp
   lib/Driver/Driver.cpp
+  lib/Driver/Isolation.cpp
   lib/Driver/Options.cpp
 )
 target_include_directories(ocepp_lib PUBLIC
