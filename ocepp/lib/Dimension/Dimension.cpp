@@ -12,6 +12,18 @@ namespace {
 // product and sum of them exact.
 constexpr long MaxWrittenPower = 99;
 
+/// \p C as a message shows it: itself if it is printable ASCII.
+std::string describeLetter(char C) {
+  unsigned char U = static_cast<unsigned char>(C);
+  if (U >= 0x80)
+    return "non-ASCII character";
+  if (U < 0x20 || U == 0x7F) {
+    const char *Hex = "0123456789ABCDEF";
+    return std::string("control character 0x") + Hex[U >> 4] + Hex[U & 15];
+  }
+  return std::string(1, C);
+}
+
 bool isBlank(char C) { return C == ' ' || C == '\t' || C == '\r' || C == '\n'; }
 bool isDigit(char C) { return C >= '0' && C <= '9'; }
 } // namespace
@@ -142,9 +154,7 @@ DimensionParse parseDimension(llvm::StringRef Text) {
     if (Base < 0) {
       if (isDigit(C) || C == '-' || C == '+')
         return Fail(I, "a power must follow a dimension letter");
-      std::string Shown = static_cast<unsigned char>(C) < 0x80
-                              ? std::string(1, C)
-                              : std::string("non-ASCII character");
+      std::string Shown = describeLetter(C);
       return Fail(I, "unknown dimension letter '" + Shown +
                          "'; the letters are M (mass), L (length), T "
                          "(time), I (current), K (temperature), N "

@@ -109,6 +109,11 @@ private:
     return true;
   }
 
+  static bool isQuoted(const Token &T) {
+    return T.Kind == TokenKind::String || T.Kind == TokenKind::RawString ||
+           T.Kind == TokenKind::Char;
+  }
+
   /// The text from \p Begin to \p End (between the declaration's ':' at
   /// token \p Colon and its end at token \p Semi), with the comments in it
   /// blanked: they separate factors like blanks, at the same offsets.
@@ -182,8 +187,17 @@ private:
     unsigned Semi = Colon;
     for (Semi = next(Colon); Semi < Tokens.size(); Semi = next(Semi))
       if (Tokens[Semi].isPunct(Text, ';') || Tokens[Semi].isPunct(Text, '{') ||
-          Tokens[Semi].isPunct(Text, '}'))
+          Tokens[Semi].isPunct(Text, '}') || isQuoted(Tokens[Semi]))
         break;
+    // A quote cannot be in a dimension, and an unterminated one takes the
+    // ';' with it ("L1'0;"): the quote is the error, not a missing ';'.
+    if (Semi < Tokens.size() && isQuoted(Tokens[Semi])) {
+      DimensionParse Q = parseDimension(
+          specText(Colon, Semi, Tokens[Colon].End, Tokens[Semi].Begin + 1));
+      Diags.report(DiagID::err_dim_malformed, &File,
+                   Tokens[Colon].End + Q.ErrorOffset, {Q.Error});
+      return Semi;
+    }
     bool HasSemi = Semi < Tokens.size() && Tokens[Semi].isPunct(Text, ';');
     unsigned SpecBegin = Tokens[Colon].End;
     unsigned SpecEnd = Semi < Tokens.size() ? Tokens[Semi].Begin : File.size();
