@@ -1,0 +1,2 @@
+// A -> B -> A with no guard.
+#include "cycle-b.h"

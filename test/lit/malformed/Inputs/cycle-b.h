@@ -1,0 +1,2 @@
+// B -> A with no guard.
+#include "cycle-a.h"
