@@ -69,6 +69,19 @@ add_custom_target(bench-ocepp-dimensions
   USES_TERMINAL
   COMMENT "ocepp on 2,000 dimensioned lines vs clang++-16 -fsyntax-only on its output")
 
+# ocepp's time and peak memory on 1k, 10k and 100k-line dimensioned programs
+# with eventgraphs and constraints, against clang++-16 -fsyntax-only on its
+# output (issue 9). Prints a Markdown table.
+add_custom_target(bench-ocepp-scaling
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ocepp/scaling.py
+          --ocepp $<TARGET_FILE:ocepp> --clang ${OCE_CLANGXX}
+          -- -std=c++17 -I${PROJECT_SOURCE_DIR}/runtime/include
+          -I${PROJECT_BINARY_DIR}/runtime/include
+          -I${PROJECT_BINARY_DIR}/stdlib/include -isystem ${_bench_eigen}
+  DEPENDS ocepp oce_stdlib_headers
+  USES_TERMINAL
+  COMMENT "ocepp's time and memory on 1k, 10k and 100k lines")
+
 # Layer 4's linear systems: dense LU against sparse LU as n grows.
 if(benchmark_FOUND)
   add_executable(oce_linear_solve_bench numerics/LinearSolveBench.cpp)
