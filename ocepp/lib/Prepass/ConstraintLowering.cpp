@@ -66,11 +66,12 @@ public:
 
 private:
   /// The body { ... } opened at \p LB, checked for balance and for
-  /// directives between its items; None after reporting unbalanced
-  /// brackets (nothing after them can be read), \p Ok false after a
-  /// directive.
-  unsigned body(unsigned LB, const std::string &What, bool &Ok) {
-    Ok = false;
+  /// directives between its items: true with \p RB at its '}'. False after
+  /// reporting, with \p Resume where lowering goes on: the file's last token
+  /// after unbalanced brackets (nothing after them can be read), the '}'
+  /// after a directive.
+  bool body(unsigned LB, const std::string &What, unsigned &RB,
+            unsigned &Resume) {
     Closing BC = close(LB, size());
     if (!BC.Ok) {
       if (BC.At == size()) {
@@ -80,16 +81,17 @@ private:
         unsigned At = BC.Opener == LB ? BC.At : BC.Opener;
         report(DiagID::err_ct_unbalanced, begin(At), {spell(At).str(), What});
       }
-      return None;
+      Resume = size() - 1;
+      return false;
     }
+    RB = Resume = BC.At;
     for (unsigned Q = LB; Q < BC.At; ++Q)
       for (unsigned I = Sig[Q] + 1; I < Sig[Q + 1]; ++I)
         if (Tokens[I].InDirective) {
           report(DiagID::err_ct_directive, Tokens[I].Begin, {What});
-          return BC.At;
+          return false;
         }
-    Ok = true;
-    return BC.At;
+    return true;
   }
 
   /// The next ';' at the top level of [Q, End), or End.
@@ -119,12 +121,9 @@ private:
       return P;
     std::string Name = spell(NameP).str();
     std::string What = "constraint '" + Name + "'";
-    bool Ok;
-    unsigned RB = body(LB, What, Ok);
-    if (RB == None)
-      return size() - 1;
-    if (!Ok)
-      return RB;
+    unsigned RB, Resume;
+    if (!body(LB, What, RB, Resume))
+      return Resume;
     unsigned ErrorsBefore = Diags.errorCount();
 
     std::vector<Parameter> Params;
@@ -315,12 +314,9 @@ private:
       return P; // 'constraints(x);': a call
     unsigned RP = PC.At, LB = RP + 1;
     std::string What = "the constraints block";
-    bool Ok;
-    unsigned RB = body(LB, What, Ok);
-    if (RB == None)
-      return size() - 1;
-    if (!Ok)
-      return RB;
+    unsigned RB, Resume;
+    if (!body(LB, What, RB, Resume))
+      return Resume;
     unsigned ErrorsBefore = Diags.errorCount();
     if (tok(P).BraceDepth == 0)
       report(DiagID::err_cs_outside_function, begin(P), {});
