@@ -21,6 +21,28 @@ FORMULAS = [
 ]
 
 
+def dimensioned_block(k, formulas=FORMULAS, factor="k"):
+    """Block k: a dimensioned class, a formula and a function mixing them
+    (bench/ocepp/scaling.py builds its programs on these too)."""
+    ret, params, body = formulas[k % len(formulas)]
+    return [
+        f"struct Unit{k} : Scalar {{",
+        "  dimension: MLT-2;",
+        "  using Scalar::Scalar;",
+        f"  Unit{k}(Scalar s) : Scalar(s) {{}}",
+        "};",
+        f"{ret} formula{k}({params}) {{",
+        f"  {body}",
+        "}",
+        f"Unit{k} scaled{k}(Mass m, Acceleration a, double {factor}) {{",
+        f"  Unit{k} u = {factor} * m * a;",
+        "  auto twice = u + u;",
+        "  return twice / 2.0;",
+        "}",
+        "",
+    ]
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("out")
@@ -30,23 +52,7 @@ def main():
            "#include <oce/stdlib/quantities.h>", "", "using namespace oce;", ""]
     k = 0
     while len(out) < a.lines - 12:
-        ret, params, body = FORMULAS[k % len(FORMULAS)]
-        out += [
-            f"struct Unit{k} : Scalar {{",
-            "  dimension: MLT-2;",
-            "  using Scalar::Scalar;",
-            f"  Unit{k}(Scalar s) : Scalar(s) {{}}",
-            "};",
-            f"{ret} formula{k}({params}) {{",
-            f"  {body}",
-            "}",
-            f"Unit{k} scaled{k}(Mass m, Acceleration a, double k) {{",
-            f"  Unit{k} u = k * m * a;",
-            "  auto twice = u + u;",
-            "  return twice / 2.0;",
-            "}",
-            "",
-        ]
+        out += dimensioned_block(k)
         k += 1
     out += ["int main() {", "  Mass m = 1.0;", "  Acceleration a = 2.0;",
             f"  return static_cast<int>(scaled{k - 1}(m, a, 1.0).value);",

@@ -16,9 +16,15 @@ import argparse
 import os
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "dimensions"))
+from generate_program import dimensioned_block  # noqa: E402
+
+# The formulas of the blocks (a subset of generate_program.py's).
 FORMULAS = [
     ("Force", "Mass m, Acceleration a", "return m * a;"),
     ("Energy", "Force f, Length d", "return f * d;"),
@@ -32,23 +38,7 @@ FORMULAS = [
 
 
 def block(k):
-    ret, params, body = FORMULAS[k % len(FORMULAS)]
-    out = [
-        f"struct Unit{k} : Scalar {{",
-        "  dimension: MLT-2;",
-        "  using Scalar::Scalar;",
-        f"  Unit{k}(Scalar s) : Scalar(s) {{}}",
-        "};",
-        f"{ret} formula{k}({params}) {{",
-        f"  {body}",
-        "}",
-        f"Unit{k} scaled{k}(Mass m, Acceleration a, double f) {{",
-        f"  Unit{k} u = f * m * a;",
-        "  auto twice = u + u;",
-        "  return twice / 2.0;",
-        "}",
-        "",
-    ]
+    out = dimensioned_block(k, FORMULAS, factor="f")
     if k % 10 == 0:
         out += [
             f"struct Ball{k} {{ double y = 1, v = 0; }};",
