@@ -1,4 +1,4 @@
-// A header is plain C++: ocepp lowers the .oce file only.
-struct Force {
+// clang-format off
+struct Force { // a header is plain C++: ocepp lowers the .oce file only
   dimension: MLT-2;
 };
