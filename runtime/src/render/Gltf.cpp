@@ -422,7 +422,10 @@ std::string gltfDocument(const Recording &Run, const GltfOptions &O) {
 
 void writeGltf(const std::string &Path, const Recording &Run,
                const GltfOptions &O) {
-  std::string Doc = gltfDocument(Run, O);
+  writeGltfDocument(Path, gltfDocument(Run, O));
+}
+
+void writeGltfDocument(const std::string &Path, const std::string &Doc) {
   std::ofstream Out(Path, std::ios::binary);
   if (!Out || !(Out << Doc) || !(Out.flush()))
     throw Error("glTF: cannot write '" + Path + "': " + std::strerror(errno));

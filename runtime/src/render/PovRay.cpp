@@ -101,8 +101,10 @@ void shape(std::ostream &Out, const Shape &S) {
 }
 } // namespace
 
-void writePovFrame(std::ostream &Out, const RecordedFrame &Frame,
-                   const Recording &Run, const PovOptions &O) {
+namespace {
+// One frame's scene; \p B is the whole recording's extent (the floor's).
+void writeScene(std::ostream &Out, const RecordedFrame &Frame,
+                const Eigen::AlignedBox3d &B, const PovOptions &O) {
   std::ostringstream S;
   S.imbue(std::locale::classic());
   S.precision(9);
@@ -131,7 +133,6 @@ void writePovFrame(std::ostream &Out, const RecordedFrame &Frame,
   S << "light_source { " << Vec{Key} << " color rgb <0.85, 0.85, 0.85> }\n"
     << "light_source { " << Vec{V.Position}
     << " color rgb <0.35, 0.35, 0.35> shadowless }\n";
-  Eigen::AlignedBox3d B = Run.bounds();
   if (O.Floor && !B.isEmpty()) {
     double Size = std::max(B.diagonal().norm() / 8, 1e-3);
     S << "plane { " << Vec{V.Up} << ", " << B.min().dot(V.Up) - 1e-3
@@ -143,11 +144,18 @@ void writePovFrame(std::ostream &Out, const RecordedFrame &Frame,
     shape(S, Sh);
   Out << S.str();
 }
+} // namespace
+
+void writePovFrame(std::ostream &Out, const RecordedFrame &Frame,
+                   const Recording &Run, const PovOptions &O) {
+  writeScene(Out, Frame, Run.bounds(), O);
+}
 
 std::vector<std::string> writePovFrames(const std::string &Directory,
                                         const std::string &Stem,
                                         const Recording &Run,
                                         const PovOptions &O) {
+  const Eigen::AlignedBox3d Bounds = Run.bounds(); // once, not per frame
   std::vector<std::string> Files;
   for (std::size_t F = 0; F < Run.Frames.size(); ++F) {
     char Number[32];
@@ -157,7 +165,7 @@ std::vector<std::string> writePovFrames(const std::string &Directory,
     if (!Out)
       throw Error("POV-Ray: cannot write '" + Path +
                   "': " + std::strerror(errno));
-    writePovFrame(Out, Run.Frames[F], Run, O);
+    writeScene(Out, Run.Frames[F], Bounds, O);
     if (!Out.flush())
       throw Error("POV-Ray: cannot write '" + Path +
                   "': " + std::strerror(errno));

@@ -69,7 +69,7 @@ std::size_t RunPictures::finish() {
   const Recording &Run = Rec->recording();
   const std::string Stem = Directory + "/" + Name;
   const std::string Scene = gltfDocument(Run);
-  writeGltf(Stem + ".gltf", Run);
+  writeGltfDocument(Stem + ".gltf", Scene);
   const bool Plots = !Series.columns().empty();
   ViewerOptions Viewer;
   Viewer.Title = Name;

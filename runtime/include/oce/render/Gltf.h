@@ -34,6 +34,9 @@ std::string gltfDocument(const Recording &Run, const GltfOptions &O = {});
 /// Writes gltfDocument() to \p Path; throws oce::Error naming the path.
 void writeGltf(const std::string &Path, const Recording &Run,
                const GltfOptions &O = {});
+/// Writes a document gltfDocument() made to \p Path (for callers that also
+/// use the document otherwise); throws oce::Error naming the path.
+void writeGltfDocument(const std::string &Path, const std::string &Document);
 
 } // namespace oce
 
