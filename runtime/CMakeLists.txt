@@ -26,6 +26,7 @@ add_library(oce_runtime
   src/mathspec/ConstraintRender.cpp
   src/mathspec/FlexibleBody.cpp
   src/mathspec/RigidBody.cpp
+  src/mathspec/SpringLanes.cpp
   src/numerical/Lapack.cpp
   src/numerical/Libraries.cpp
   src/partitioning/IndependentSubsystems.cpp
@@ -88,3 +89,12 @@ install(TARGETS oce_runtime EXPORT OCETargets
 install(DIRECTORY include/oce ${CMAKE_CURRENT_BINARY_DIR}/include/oce
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
+
+# The springs' force loop is written to be vectorised: that needs -O3's
+# cost model, sqrt without errno (its argument is a squared length) and
+# leave to compute a value that a select then drops (the square root and
+# division for coincident ends, whose force is zero).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/mathspec/SpringLanes.cpp
+    PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
+endif()

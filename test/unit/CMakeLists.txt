@@ -7,6 +7,7 @@ add_executable(oce_runtime_tests
   runtime/LinearSystemTest.cpp
   runtime/MatrixTest.cpp
   runtime/RotationTest.cpp
+  runtime/SpringLanesTest.cpp
   runtime/OdeTest.cpp
   runtime/NVectorKernelsTest.cpp
   runtime/DaeTest.cpp

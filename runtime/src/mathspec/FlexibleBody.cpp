@@ -68,6 +68,13 @@ ID_FlexibleBody::ID_FlexibleBody(double M, PositionFunction Position, int U,
             [](const F_Spring &L, const F_Spring &R) {
               return std::tie(L.A, L.B) < std::tie(R.A, R.B);
             });
+  Lanes.build(Joined);
+  Xs.resize(N, 3);
+  Ps.resize(N, 3);
+  Fs.resize(N, 3);
+  for (int I = 0; I < N; ++I)
+    Xs.row(I) = X[I].eigen().transpose();
+  Ps.setZero();
 }
 
 std::string ID_FlexibleBody::stateName(int I) const {
@@ -92,6 +99,10 @@ void ID_FlexibleBody::readState(const double *Y) {
   for (std::size_t N = 0; N < X.size(); ++N) {
     X[N] = Vector3(Y[6 * N], Y[6 * N + 1], Y[6 * N + 2]);
     P[N] = Vector3(Y[6 * N + 3], Y[6 * N + 4], Y[6 * N + 5]);
+    for (int K = 0; K < 3; ++K) {
+      Xs(N, K) = Y[6 * N + K];
+      Ps(N, K) = Y[6 * N + 3 + K];
+    }
   }
 }
 
@@ -99,33 +110,10 @@ void ID_FlexibleBody::computeExternalForces(double T) {
   Vector3 Field;
   for (const Field_Force *G : Fields)
     Field += NodeMass * G->acceleration();
-  std::fill(F.begin(), F.end(), Field);
-  const double InvM = 1.0 / NodeMass;
-  for (const F_Spring &S : Joined) {
-    const Eigen::Vector3d &XA = X[S.A].eigen(), &XB = X[S.B].eigen();
-    const double DX = XB.x() - XA.x(), DY = XB.y() - XA.y(),
-                 DZ = XB.z() - XA.z();
-    const double Len2 = DX * DX + DY * DY + DZ * DZ;
-    if (Len2 == 0)
-      continue; // coincident points: no direction to pull in
-    const double InvLen = 1.0 / std::sqrt(Len2);
-    double Tension = S.K * (Len2 * InvLen - S.RestLength);
-    if (S.Damping > 0) {
-      const Eigen::Vector3d &PA = P[S.A].eigen(), &PB = P[S.B].eigen();
-      Tension += S.Damping * InvM * InvLen *
-                 (DX * (PB.x() - PA.x()) + DY * (PB.y() - PA.y()) +
-                  DZ * (PB.z() - PA.z()));
-    }
-    // Tension along the unit vector D / |D|.
-    const double T = Tension * InvLen;
-    Eigen::Vector3d &FA = F[S.A].eigen(), &FB = F[S.B].eigen();
-    FA.x() += T * DX;
-    FA.y() += T * DY;
-    FA.z() += T * DZ;
-    FB.x() -= T * DX;
-    FB.y() -= T * DY;
-    FB.z() -= T * DZ;
-  }
+  Fs.setZero();
+  Lanes.addForces(Xs, Ps, 1.0 / NodeMass, Fs);
+  for (int N = 0; N < nodeCount(); ++N)
+    F[N] = Field + Vector3(Fs(N, 0), Fs(N, 1), Fs(N, 2));
   for (const Point_force *PF : PointForces)
     applyForce(PF->point(), PF->at(T));
 }

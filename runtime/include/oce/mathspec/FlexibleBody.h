@@ -19,6 +19,7 @@
 #define OCE_MATHSPEC_FLEXIBLEBODY_H
 
 #include "oce/mathspec/Body.h"
+#include "oce/mathspec/SpringLanes.h"
 
 #include <functional>
 #include <memory>
@@ -110,6 +111,10 @@ private:
   int Nu, Nv, Nw;
   std::vector<Vector3> X, P, F;
   std::vector<F_Spring> Springs, Joined;
+  /// The joined springs as arrays, and the nodes' positions, momenta and
+  /// spring forces a coordinate at a time, for the force loop.
+  SpringLanes Lanes;
+  Eigen::MatrixX3d Xs, Ps, Fs;
   /// The preconditioner's matrices (src/), made at its first Setup; a copy
   /// of the body starts without them.
   struct Newton;
