@@ -105,6 +105,10 @@ private:
 
   unsigned lowerDeclaration(unsigned P) {
     unsigned NameP = P + 1, LP = P + 2;
+    if (isWord(NameP) &&
+        reportTruncatedHead(LP, "constraint '" + spell(NameP).str() + "'",
+                            "its parameters"))
+      return size() - 1;
     if (!isWord(NameP) || !punct(LP, '('))
       return P; // 'constraint = 1', 'constraint(x)': C++
     Closing PC = close(LP, size());
@@ -307,6 +311,9 @@ private:
 
   unsigned lowerBlock(unsigned P) {
     unsigned LP = P + 1;
+    if (LP < size() &&
+        reportTruncatedHead(LP, "a constraints block", "the system"))
+      return size() - 1;
     if (!punct(LP, '('))
       return P;
     Closing PC = close(LP, size());

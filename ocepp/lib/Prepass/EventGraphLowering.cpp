@@ -140,6 +140,9 @@ private:
       return C.Ok ? C.At : static_cast<unsigned>(Sig.size()) - 1;
     }
     unsigned LP = NameP + 1;
+    if (reportTruncatedHead(LP, "eventgraph '" + spell(NameP).str() + "'",
+                            "the graph's parameters"))
+      return static_cast<unsigned>(Sig.size()) - 1;
     if (!punct(LP, '('))
       return P;
     Closing PC = close(LP, static_cast<unsigned>(Sig.size()));

@@ -189,6 +189,31 @@ void ConstructLowerer::report(DiagID ID, unsigned Offset,
   Diags.report(ID, &File, Offset, Args);
 }
 
+bool ConstructLowerer::reportTruncatedHead(unsigned LP, const std::string &What,
+                                           llvm::StringRef Inside) {
+  if (LP >= size()) {
+    report(DiagID::err_construct_truncated, end(LP - 1),
+           {What, "'(' and " + Inside.str()});
+    return true;
+  }
+  if (!punct(LP, '('))
+    return false;
+  Closing PC = close(LP, size());
+  if (!PC.Ok) {
+    if (PC.At != size())
+      return false;
+    report(DiagID::err_construct_truncated, static_cast<unsigned>(File.size()),
+           {What, "')' to end " + Inside.str()});
+    report(DiagID::note_construct_opened, begin(LP), {"("});
+    return true;
+  }
+  if (PC.At + 1 < size())
+    return false;
+  report(DiagID::err_construct_truncated, end(PC.At),
+         {What, std::string("'{' and its body")});
+  return true;
+}
+
 void ConstructLowerer::replace(unsigned Begin, unsigned Length,
                                std::string With) {
   if (!Edits.replace(Begin, Length, std::move(With)))

@@ -115,6 +115,13 @@ protected:
   }
   /// '#include <Header>' as the file's first line, unless it includes it.
   void includeFirst(llvm::StringRef Header);
+  /// A construct's head, "(...)" at \p LP and then "{", cut off by the end
+  /// of the file (a half-written file): reported as \p What's with what
+  /// is missing (\p Inside names what the parentheses hold), and true.
+  /// False when the head is complete or is cut off by something else
+  /// (which may be C++: 'constraint make(int);').
+  bool reportTruncatedHead(unsigned LP, const std::string &What,
+                           llvm::StringRef Inside);
 
   Rewriter &Edits;
   DiagnosticSink &Diags;
