@@ -185,8 +185,17 @@ int main(int Argc, char **Argv) {
       SaveTo = A.substr(7);
     else if (A.rfind("--reference=", 0) == 0)
       Reference = A.substr(12);
-    else
+    else if (A.find_first_not_of("0123456789") == std::string::npos &&
+             std::atoi(A.c_str()) >= 2)
       Sizes.push_back(std::atoi(A.c_str()));
+    else {
+      std::fprintf(stderr,
+                   "oce_cube_bench: '%s' is neither an option nor a lattice "
+                   "size (2 or more points per edge); the options are in the "
+                   "comment at the top of bench/dynamics/CubeBench.cpp\n",
+                   A.c_str());
+      return 2;
+    }
   }
   if (Sizes.empty())
     Sizes = {8, 12};
