@@ -15,6 +15,7 @@ add_library(ocepp_lib STATIC
   lib/Prepass/DimensionLowering.cpp
   lib/Prepass/EventGraphCheck.cpp
   lib/Prepass/EventGraphLowering.cpp
+  lib/Prepass/MacroExtensionCheck.cpp
   lib/Prepass/Prepass.cpp
   lib/Prepass/Rewriter.cpp
   lib/Prepass/Scanner.cpp

@@ -5,6 +5,7 @@
 #include "ocepp/Basic/SourceFile.h"
 #include "ocepp/Dimension/Dimension.h"
 #include "ocepp/Prepass/Scopes.h"
+#include "ocepp/Prepass/SignificantTokens.h"
 
 #include <cctype>
 #include <optional>
@@ -265,6 +266,10 @@ private:
 void DimensionLowering::lower(const SourceFile &File,
                               llvm::ArrayRef<Token> Tokens, Rewriter &Edits,
                               DiagnosticSink &Diags) {
+  // '#define dimension ...': the word is the user's macro, not the
+  // extension.
+  if (SignificantTokens(File, Tokens).definesMacro("dimension"))
+    return;
   Lowerer(File, Tokens, Edits, Diags).run();
 }
 

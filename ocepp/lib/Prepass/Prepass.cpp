@@ -6,6 +6,7 @@
 #include "ocepp/Prepass/ConstraintLowering.h"
 #include "ocepp/Prepass/DimensionLowering.h"
 #include "ocepp/Prepass/EventGraphLowering.h"
+#include "ocepp/Prepass/MacroExtensionCheck.h"
 #include "ocepp/Prepass/Scanner.h"
 
 namespace ocepp {
@@ -24,6 +25,7 @@ std::vector<std::unique_ptr<Lowering>> createDefaultLowerings() {
   L.push_back(std::make_unique<DimensionLowering>());
   L.push_back(std::make_unique<EventGraphLowering>());
   L.push_back(std::make_unique<ConstraintLowering>());
+  L.push_back(std::make_unique<MacroExtensionCheck>());
   return L;
 }
 

@@ -131,23 +131,27 @@ bool SignificantTokens::startsDeclaration(unsigned P) const {
   return false;
 }
 
-bool SignificantTokens::declaresWord(llvm::StringRef W) const {
+bool SignificantTokens::definesMacro(llvm::StringRef W) const {
   for (unsigned I = 0; I < Tokens.size(); ++I) {
     const Token &T = Tokens[I];
-    if (T.Kind != TokenKind::Identifier || T.spelling(Text) != W)
+    if (T.Kind != TokenKind::Identifier || T.spelling(Text) != W ||
+        !T.InDirective)
       continue;
-    if (T.InDirective) {
-      for (unsigned K = I; K-- > 0;) {
-        if (Tokens[K].isComment())
-          continue;
-        llvm::StringRef W = Tokens[K].spelling(Text);
-        if (Tokens[K].InDirective && (W == "define" || W == "undef"))
-          return true;
-        break;
-      }
-      continue;
+    for (unsigned K = I; K-- > 0;) {
+      if (Tokens[K].isComment())
+        continue;
+      llvm::StringRef W = Tokens[K].spelling(Text);
+      if (Tokens[K].InDirective && (W == "define" || W == "undef"))
+        return true;
+      break;
     }
   }
+  return false;
+}
+
+bool SignificantTokens::declaresWord(llvm::StringRef W) const {
+  if (definesMacro(W))
+    return true;
   for (unsigned P = 0; P < Sig.size(); ++P) {
     if (!word(P, W))
       continue;

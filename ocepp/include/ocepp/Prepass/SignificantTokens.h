@@ -89,6 +89,8 @@ public:
   /// A file that declares \p W (a type, an alias, a macro, a namespace)
   /// uses the word as C++: the construct it would start is off in it.
   bool declaresWord(llvm::StringRef W) const;
+  /// A '#define W' or '#undef W' in the file.
+  bool definesMacro(llvm::StringRef W) const;
   /// True when an #include names \p Header or the runtime's oce/oce.h.
   bool includesHeader(llvm::StringRef Header) const;
 
