@@ -8,6 +8,7 @@ add_executable(oce_runtime_tests
   runtime/MatrixTest.cpp
   runtime/RotationTest.cpp
   runtime/OdeTest.cpp
+  runtime/FailureModesTest.cpp
   runtime/NVectorKernelsTest.cpp
   runtime/DaeTest.cpp
   runtime/OptimizeTest.cpp

@@ -18,7 +18,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
+#include <sstream>
 #include <unordered_map>
 
 namespace oce {
@@ -334,10 +336,16 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
     Sv.LDLT.factorize(Sv.A);
     bool Full = Sv.LDLT.info() == Eigen::Success;
     std::vector<int> Deficient;
+    // The ratio of the largest to the smallest pivot: a lower bound of the
+    // condition number of A (infinite when the factorisation failed).
+    double Condition = std::numeric_limits<double>::infinity();
     if (Full) {
       // A pivot that vanishes beside the largest: dependent rows.
       const Eigen::VectorXd &D = Sv.LDLT.vectorD();
       double Max = D.cwiseAbs().maxCoeff();
+      double Min = D.cwiseAbs().minCoeff();
+      if (Min > 0)
+        Condition = Max / Min;
       Full = Max > 0 && (D.cwiseAbs().array() > 1e-10 * Max).all();
     }
     if (Full) {
@@ -352,7 +360,8 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
       Whole.makeCompressed();
       QR.compute(Whole);
       Sv.Lambda = QR.solve(Sv.B);
-      if (!Sv.Lambda.allFinite())
+      const bool Finite = Sv.Lambda.allFinite();
+      if (!Finite)
         Sv.Lambda.setZero();
       // The columns QR found dependent name the constraints.
       const auto &Cols = QR.colsPermutation().indices();
@@ -370,10 +379,19 @@ void InverseDynamics::evaluate(double T, const Eigen::VectorXd &Y,
               Names += (Names.empty() ? "" : ", ") + N;
             break;
           }
-      if (Sv.Warned.insert(Names).second)
+      if (Sv.Warned.insert(Names + (Finite ? "" : " (zero)")).second) {
+        std::ostringstream Estimate;
+        Estimate.precision(3);
+        Estimate << Condition;
         warn("InverseDynamics: redundant or conflicting constraints " + Names +
              " at t = " + std::to_string(T) +
-             ": their forces are solved in the least-squares sense");
+             " (the system for their forces is singular or ill-conditioned: "
+             "condition estimate " +
+             Estimate.str() + ")" +
+             (Finite ? ": their forces are solved in the least-squares sense"
+                     : ": its least-squares solution is not finite, so their "
+                       "forces are set to zero; remove the redundant ones"));
+      }
     }
     for (std::size_t C = 0; C < Constraints.size(); ++C) {
       const auto &Pts = Constraints[C]->points();

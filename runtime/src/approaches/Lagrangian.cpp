@@ -104,15 +104,16 @@ Eigen::VectorXd Lagrangian::accelerations(double T, const Eigen::VectorXd &Qs,
     B += F;
   }
   if (!B.allFinite() || !M.allFinite())
-    throw Error("Lagrangian: dL/dq or d^2L/dq'^2 is not finite at q = " +
-                str(Qs) + ", q' = " + str(QDots));
+    throw Error("Lagrangian: dL/dq or d^2L/dq'^2 is not finite at t = " +
+                std::to_string(T) + ", q = " + str(Qs) +
+                ", q' = " + str(QDots));
   Eigen::VectorXd A(N);
   try {
     solve_linear_system(M, A, B);
   } catch (const SingularSystemError &E) {
     throw SingularSystemError(
-        "Lagrangian: the mass matrix d^2L/dq'^2 is singular at q = " + str(Qs) +
-            ", q' = " + str(QDots) +
+        "Lagrangian: the mass matrix d^2L/dq'^2 is singular at t = " +
+            std::to_string(T) + ", q = " + str(Qs) + ", q' = " + str(QDots) +
             " (L does not determine every q''; is every coordinate's "
             "velocity in the kinetic energy?): " +
             E.what(),

@@ -162,13 +162,15 @@ std::string singularMatrix(long Column) {
              "the index";
 }
 
-std::string suggestion(int Flag, long PivotColumn) {
+std::string suggestion(int Flag, long PivotColumn, long MaxSteps) {
   if (PivotColumn > 0 || Flag == IDA_LSETUP_FAIL || Flag == IDA_LSOLVE_FAIL)
     return singularMatrix(PivotColumn);
   switch (Flag) {
   case IDA_TOO_MUCH_WORK:
-    return "; the solution may be blowing up or the tolerance too tight: "
-           "check F for a singularity near this time or raise the tolerance";
+    return "; it took the " + std::to_string(MaxSteps) +
+           " steps allowed (setMaxSteps): the solution may be blowing up "
+           "(check F for a singularity near this time); otherwise raise the "
+           "limit with setMaxSteps or loosen the tolerance";
   case IDA_TOO_MUCH_ACC:
     return "; the tolerance is below what double precision allows: raise it";
   case IDA_ERR_FAIL:
@@ -256,6 +258,14 @@ void GenericDae::setTolerances(double R, const Eigen::VectorXd &A) {
                    std::to_string(N) + " positive absolute ones");
   RTol = R;
   ATol = A;
+  P.reset(); // takes effect at the next solve, from the current state
+}
+
+void GenericDae::setMaxSteps(long Steps) {
+  if (Steps <= 0)
+    throw DaeError("GenericDae::setMaxSteps: the limit must be positive, not " +
+                   std::to_string(Steps));
+  MaxSteps = Steps;
   P.reset(); // takes effect at the next solve, from the current state
 }
 
@@ -360,7 +370,7 @@ void GenericDae::start(const Eigen::VectorXd &Y0, const Eigen::VectorXd &Yp0) {
   Flag |= IDAInit(P->Mem, residual, CurrentT, P->Y, P->Yp);
   Flag |= IDASetUserData(P->Mem, P.get());
   Flag |= IDASVtolerances(P->Mem, RTol, P->ATol);
-  Flag |= IDASetMaxNumSteps(P->Mem, 100000);
+  Flag |= IDASetMaxNumSteps(P->Mem, MaxSteps);
   if (!Types.empty()) {
     for (int I = 0; I < N; ++I)
       NV_Ith_S(P->Id, I) =
@@ -484,7 +494,7 @@ bool GenericDae::solve(double &T, Eigen::VectorXd &Y, Eigen::VectorXd &Yp) {
       << flagName(Flag);
     if (!P->LastMessage.empty())
       S << " (" << P->LastMessage << ")";
-    S << suggestion(Flag, Pivot);
+    S << suggestion(Flag, Pivot, MaxSteps);
     throw DaeError(S.str());
   }
   CurrentT = Reached;

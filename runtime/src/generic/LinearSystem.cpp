@@ -60,6 +60,18 @@ void checkSizes(Eigen::Index Rows, Eigen::Index Cols, const Eigen::VectorXd &b,
   throw SingularSystemError(S.str(), Condition);
 }
 
+/// The ratio of the largest to the smallest |R_ii| of a QR factorisation:
+/// a lower bound of the 2-norm condition number, cheap and within a small
+/// factor of it for column-pivoted QR (infinite for a zero on R's
+/// diagonal).
+double rDiagonalCondition(const Eigen::VectorXd &D) {
+  if (D.size() == 0)
+    return std::numeric_limits<double>::quiet_NaN();
+  const double Min = D.cwiseAbs().minCoeff();
+  return Min > 0 ? D.cwiseAbs().maxCoeff() / Min
+                 : std::numeric_limits<double>::infinity();
+}
+
 /// rcond from an LU; below n * eps the solution is noise.
 template <typename LU>
 double checkedCondition(const LU &F, Eigen::Index N, LinearMethod M) {
@@ -284,11 +296,12 @@ LinearSolveReport solve_linear_system(const Eigen::MatrixXd &A,
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> F(A);
     R.Rank = F.rank();
     R.LeastSquares = A.rows() != A.cols();
+    R.ConditionEstimate = rDiagonalCondition(
+        F.matrixR().diagonal().head(std::min(A.rows(), A.cols())));
     if (R.Rank < A.cols())
-      singular(Method, NaN,
+      singular(Method, R.ConditionEstimate,
                "rank " + std::to_string(R.Rank) + " of " +
                    std::to_string(A.cols()) + " columns");
-    R.ConditionEstimate = NaN;
     x = F.solve(b);
     break;
   }
@@ -296,7 +309,9 @@ LinearSolveReport solve_linear_system(const Eigen::MatrixXd &A,
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> F(A);
     R.Rank = F.rank();
     R.LeastSquares = true;
-    R.ConditionEstimate = NaN;
+    // Of the rank-r part that the minimum-norm answer uses.
+    R.ConditionEstimate =
+        rDiagonalCondition(F.matrixT().diagonal().head(R.Rank));
     x = F.solve(b);
     break;
   }
@@ -327,7 +342,8 @@ LinearSolveReport solve_linear_system(const Eigen::SparseMatrix<double> &A,
     throw Error("solve_linear_system: b holds NaN or Inf");
   LinearSolveReport R;
   R.Method = Method;
-  R.ConditionEstimate = NaN; // no cheap estimate for sparse factorizations
+  // SparseQR: from R's diagonal below; SparseLU gives no cheap estimate.
+  R.ConditionEstimate = NaN;
   Eigen::SparseMatrix<double> C = A;
   C.makeCompressed();
   if (Method == LinearMethod::SparseLU) {
@@ -345,8 +361,11 @@ LinearSolveReport solve_linear_system(const Eigen::SparseMatrix<double> &A,
       singular(Method, NaN, F.lastErrorMessage());
     R.Rank = F.rank();
     R.LeastSquares = true;
+    const Eigen::VectorXd D = F.matrixR().diagonal();
+    R.ConditionEstimate =
+        rDiagonalCondition(D.head(std::min(D.size(), A.cols())));
     if (R.Rank < A.cols())
-      singular(Method, NaN,
+      singular(Method, R.ConditionEstimate,
                "rank " + std::to_string(R.Rank) + " of " +
                    std::to_string(A.cols()) +
                    " columns (a sparse QR answer is not minimum-norm)");

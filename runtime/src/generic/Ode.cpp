@@ -60,6 +60,7 @@ struct GenericOde::Impl {
   SUNNonlinearSolver NLS = nullptr;
   ARKodeButcherTable Table = nullptr;
   std::string LastMessage; ///< from the error handler
+  double InitX = 0;        ///< where the integrator was last (re)started
   /// An exception from the user's f or g, held while it cannot cross
   /// SUNDIALS' C frames; rethrown once the integrator has returned.
   std::exception_ptr Thrown;
@@ -162,17 +163,43 @@ bool isBdf(OdeMethod M) {
   return M == OdeMethod::BDF || M == OdeMethod::BDFKrylov;
 }
 
-std::string suggestion(OdeMethod M, int Flag) {
+/// What to try after the failure Flag of method M. Collapsed: the step
+/// size has shrunk to nothing beside x (a discontinuity, or f undefined
+/// just ahead).
+std::string suggestion(OdeMethod M, int Flag, long MaxSteps, bool Collapsed) {
+  const std::string Steps = std::to_string(MaxSteps);
+  if (Flag == CV_TOO_MUCH_WORK && Collapsed)
+    return "; it took the " + Steps +
+           " steps allowed (setMaxSteps) with the step size collapsed beside "
+           "x: f is probably discontinuous here, or NaN or undefined just "
+           "beyond x; stop at the discontinuity with a root function or an "
+           "event and restart from it (a stiff problem does not shrink the "
+           "step this far)";
   if (Flag == CV_TOO_MUCH_WORK && !isBdf(M))
-    return "; the problem may be stiff: try OdeMethod::BDF";
+    return "; it took the " + Steps +
+           " steps allowed (setMaxSteps): the problem may be stiff, try "
+           "OdeMethod::BDF; otherwise raise the limit with setMaxSteps or "
+           "loosen the tolerance";
   if (Flag == CV_TOO_MUCH_WORK)
-    return "; raise the tolerance or check f for a singularity";
+    return "; it took the " + Steps +
+           " steps allowed (setMaxSteps): raise the limit with setMaxSteps, "
+           "loosen the tolerance, or check f for a singularity near this x";
   if (Flag == CV_TOO_MUCH_ACC)
-    return "; the tolerance is below what double precision allows: raise it";
-  if (Flag == CV_ERR_FAILURE || Flag == CV_CONV_FAILURE)
-    return isBdf(M) ? "; check f and its Jacobian near this time"
-                    : "; the problem may be stiff: try "
-                      "OdeMethod::BDF";
+    return "; the tolerance is below what double precision allows at this "
+           "y: loosen it (a relative tolerance of 1e-14 or more, an absolute "
+           "one above 1e-16 times |y|)";
+  if (Flag == CV_ERR_FAILURE)
+    return std::string("; the error test failed repeatedly with steps this "
+                       "small: f may be discontinuous here (stop at the "
+                       "discontinuity with a root function or an event and "
+                       "restart from it), or the solution singular") +
+           (isBdf(M) ? "" : "; a stiff problem: try OdeMethod::BDF");
+  if (Flag == CV_CONV_FAILURE)
+    return isBdf(M) ? "; Newton's iteration failed repeatedly with steps "
+                      "this small: check f and its Jacobian near this x "
+                      "(a discontinuity or a singularity)"
+                    : "; the iteration failed repeatedly with steps this "
+                      "small: the problem may be stiff, try OdeMethod::BDF";
   if (Flag == CV_RHSFUNC_FAIL || Flag == CV_REPTD_RHSFUNC_ERR ||
       Flag == CV_UNREC_RHSFUNC_ERR || Flag == CV_FIRST_RHSFUNC_ERR)
     return "; f returned NaN or Inf, or resized its output";
@@ -223,6 +250,14 @@ void GenericOde::setMaxOrder(int Order) {
   P.reset(); // takes effect at the next solve, from the current state
 }
 
+void GenericOde::setMaxSteps(long Steps) {
+  if (Steps <= 0)
+    throw OdeError("GenericOde::setMaxSteps: the limit must be positive, not " +
+                   std::to_string(Steps));
+  MaxSteps = Steps;
+  P.reset(); // takes effect at the next solve, from the current state
+}
+
 void GenericOde::setKrylovDimension(int MaxL) {
   if (MaxL < 0)
     throw OdeError("GenericOde::setKrylovDimension: the dimension must not "
@@ -255,6 +290,7 @@ void GenericOde::setRootFunction(int Count, OdeRootFunction RootFn) {
 
 void GenericOde::start(const Eigen::VectorXd &Y0) {
   P = std::make_unique<Impl>();
+  P->InitX = CurrentX;
   P->Fn = &F;
   P->Gn = &G;
   P->RootCount = RootCount;
@@ -276,7 +312,7 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
     Flag |= CVodeSetUserData(P->Mem, P.get());
     Flag |= CVodeSetErrHandlerFn(P->Mem, handler, P.get());
     Flag |= CVodeSVtolerances(P->Mem, RTol, P->ATol);
-    Flag |= CVodeSetMaxNumSteps(P->Mem, 100000);
+    Flag |= CVodeSetMaxNumSteps(P->Mem, MaxSteps);
     if (MaxOrder > 0) // CVODE keeps its own limit if this one is higher
       Flag |=
           CVodeSetMaxOrd(P->Mem, std::min(MaxOrder, isBdf(Active) ? 5 : 12));
@@ -306,7 +342,7 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
     P->Mem = ERKStepCreate(rhs, CurrentX, P->Y, P->Ctx);
     Flag |= ERKStepSetUserData(P->Mem, P.get());
     Flag |= ERKStepSetErrHandlerFn(P->Mem, handler, P.get());
-    Flag |= ERKStepSetMaxNumSteps(P->Mem, 100000);
+    Flag |= ERKStepSetMaxNumSteps(P->Mem, MaxSteps);
     if (Active == OdeMethod::RungeKutta5) {
       Flag |= ERKStepSVtolerances(P->Mem, RTol, P->ATol);
       Flag |= ERKStepSetTableNum(P->Mem, ARKODE_DORMAND_PRINCE_7_4_5);
@@ -344,6 +380,7 @@ void GenericOde::prepare(double X, const Eigen::VectorXd &Y,
   } else if (Y != LastY) {
     view(P->Y) = Y;         // a reset: restart the multistep history from it
     Earlier = statistics(); // re-initialising zeroes the counters
+    P->InitX = CurrentX;
     int Flag = P->Cvode ? CVodeReInit(P->Mem, CurrentX, P->Y)
                         : ERKStepReInit(P->Mem, rhs, CurrentX, P->Y);
     if (Flag != 0)
@@ -358,14 +395,26 @@ void GenericOde::fail(int Flag, double Reached, double X) const {
     P->Thrown = nullptr;
     std::rethrow_exception(E);
   }
+  // The step it was trying when it gave up (the last one that succeeded
+  // may be far larger), and how many it took.
   double H = 0;
+  long Steps = 0;
+  if (P->Cvode) {
+    CVodeGetCurrentStep(P->Mem, &H);
+    CVodeGetNumSteps(P->Mem, &Steps);
+  } else {
+    ERKStepGetCurrentStep(P->Mem, &H);
+    ERKStepGetNumSteps(P->Mem, &Steps);
+  }
+  long ErrorTestFailures = 0;
   if (P->Cvode)
-    CVodeGetLastStep(P->Mem, &H);
+    CVodeGetNumErrTestFails(P->Mem, &ErrorTestFailures);
   else
-    ERKStepGetLastStep(P->Mem, &H);
+    ERKStepGetNumErrTestFails(P->Mem, &ErrorTestFailures);
   std::ostringstream S;
   S << "GenericOde (" << methodName(Active) << ") failed at x = " << Reached
-    << " on its way to " << X << ", last step " << H << ": ";
+    << " on its way to " << X << ", step size h = " << H << " after " << Steps
+    << " steps (" << ErrorTestFailures << " error-test failures): ";
   if (char *Name = P->Cvode ? CVodeGetReturnFlagName(Flag)
                             : ERKStepGetReturnFlagName(Flag)) {
     S << Name;
@@ -373,7 +422,15 @@ void GenericOde::fail(int Flag, double Reached, double X) const {
   }
   if (!P->LastMessage.empty())
     S << " (" << P->LastMessage << ")";
-  S << suggestion(Active, Flag);
+  // A step far below the mean step since the (re)start, or one that x can
+  // hardly resolve: not stiffness (whose steps stay near 1 / |J|) but a
+  // discontinuity that the error test cannot get across.
+  const double Mean =
+      Steps > 0 ? std::fabs(Reached - P->InitX) / static_cast<double>(Steps)
+                : 0.0;
+  const bool Collapsed =
+      std::fabs(H) <= 1e-3 * Mean || std::fabs(H) <= 1e-12 * std::fabs(Reached);
+  S << suggestion(Active, Flag, MaxSteps, Collapsed);
   throw OdeError(S.str());
 }
 
@@ -423,6 +480,18 @@ double GenericOde::step(double XMax, Eigen::VectorXd &Y) {
   }
   if (Flag < 0)
     fail(Flag, Reached, XMax);
+  // One step per call has no limit of its own: MaxSteps steps that do not
+  // reach XMax fail as solve() would (a step size that has collapsed at a
+  // discontinuity would otherwise creep on forever).
+  if (XMax != StepsTarget) {
+    StepsTarget = XMax;
+    StepsTowards = 0;
+  }
+  if (Method != OdeMethod::Euler && Reached < XMax &&
+      ++StepsTowards > MaxSteps) {
+    P->LastMessage.clear();
+    fail(CV_TOO_MUCH_WORK, Reached, XMax);
+  }
   PrevX = CurrentX;
   CurrentX = Reached;
   Y = view(P->Y);
@@ -436,10 +505,12 @@ void GenericOde::restart(double X, const Eigen::VectorXd &Y) {
                    std::to_string(N) + " finite components");
   CurrentX = PrevX = X;
   LastY = Y;
+  StepsTowards = 0;
   if (!P)
     return; // the first step starts the integrator from LastY
   view(P->Y) = Y;
   Earlier = statistics(); // re-initialising zeroes the counters
+  P->InitX = X;
   int Flag = P->Cvode ? CVodeReInit(P->Mem, X, P->Y)
                       : ERKStepReInit(P->Mem, rhs, X, P->Y);
   if (Flag != 0)

@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -405,21 +406,28 @@ std::string kinsolFlagName(int Flag) {
 
 /// Whether the Newton step at X is undefined or huge (over 1e6 times the
 /// iterate's scaled size): J is singular or nearly so where F is not zero.
-bool nearlySingularAt(const detail::SystemJacobian &J, const Eigen::VectorXd &X,
-                      const Eigen::VectorXd &FX, const NonlinearOptions &O) {
+/// If so, an estimate of J's 1-norm condition number (infinite if exactly
+/// singular); otherwise none.
+std::optional<double> nearlySingularAt(const detail::SystemJacobian &J,
+                                       const Eigen::VectorXd &X,
+                                       const Eigen::VectorXd &FX,
+                                       const NonlinearOptions &O) {
   Eigen::MatrixXd Jm;
   J(X, Jm);
   if (Jm.rows() != X.size() || Jm.cols() != X.size() || !Jm.allFinite())
-    return false;
+    return std::nullopt;
   Eigen::FullPivLU<Eigen::MatrixXd> LU(Jm);
   if (!LU.isInvertible())
-    return true;
+    return std::numeric_limits<double>::infinity();
   Eigen::VectorXd Step = LU.solve(FX);
   Eigen::VectorXd Scale =
       O.XScale.size() ? O.XScale : Eigen::VectorXd::Ones(X.size());
   const double StepNorm = (Step.array() * Scale.array()).abs().maxCoeff();
   const double Size = (X.array() * Scale.array()).abs().maxCoeff();
-  return !std::isfinite(StepNorm) || StepNorm > 1e6 * (1.0 + Size);
+  if (std::isfinite(StepNorm) && StepNorm <= 1e6 * (1.0 + Size))
+    return std::nullopt;
+  const double RCond = LU.rcond();
+  return RCond > 0 ? 1.0 / RCond : std::numeric_limits<double>::infinity();
 }
 
 } // namespace
@@ -546,11 +554,15 @@ NonlinearResult detail::solveNonlinearSystem(const SystemFunction &F,
                                      : " (" + Run.LastMessage + ")") +
             (Run.ResizedOutput ? std::string(": F resized its output")
                                : ": " + kinsolSuggestion(Flag, O, Pivot));
-    if (Finite && !Run.ResizedOutput && nearlySingularAt(J, Last, FLast, O))
+    if (std::optional<double> Condition =
+            Finite && !Run.ResizedOutput ? nearlySingularAt(J, Last, FLast, O)
+                                         : std::nullopt)
       Why += "; at the last iterate F does not vanish but the Jacobian is "
-             "singular or nearly so (the Newton step is huge): probably a "
-             "local minimum of |F| that is not a root, so the system may "
-             "have no solution near the start";
+             "singular or nearly so (condition estimate " +
+             num(*Condition) +
+             ", the Newton step is huge): probably a local minimum of |F| "
+             "that is not a root, so the system may have no solution near "
+             "the start";
     std::string Jac = How == Differentiation::Automatic
                           ? "exact Jacobian"
                           : "finite-difference Jacobian";

@@ -453,7 +453,18 @@ struct EventGraph::Engine {
       return G.Now;
     Behavior &B = behavior();
     const double Ta = G.Now;
-    const double Tb = B.step(TMax);
+    double Tb = Ta;
+    try {
+      Tb = B.step(TMax);
+    } catch (const OdeError &E) {
+      // The integrator knows only the behavior's local time: say where in
+      // the simulation, in which graph and unit, it failed.
+      throw OdeError(
+          "event graph '" + G.name() + "', unit '" + Cur->Unit->name() +
+          "', stepping from t = " + timeText(Ta) +
+          " (entered at t = " + timeText(B.startTime()) +
+          "; the integrator's x is the time since then): " + E.what());
+    }
     ++G.Stats.Steps;
 
     // Sample times inside the step (not for re-simulating behaviors, for

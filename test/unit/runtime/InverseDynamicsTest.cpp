@@ -168,6 +168,10 @@ TEST(InverseDynamics, RedundantConstraintsRunWithoutNaNAndWarn) {
   EXPECT_LT(distance(P.End.world(), P.Nail.position()), 1e-6);
   ASSERT_FALSE(Seen.empty());
   EXPECT_NE(Seen[0].find("PointToNail"), std::string::npos) << Seen[0];
+  // With the singular system's condition estimate (infinite or huge).
+  EXPECT_NE(Seen[0].find("singular or ill-conditioned: condition estimate "),
+            std::string::npos)
+      << Seen[0];
   EXPECT_GT(P.System.statistics().LeastSquares, 0);
 }
 

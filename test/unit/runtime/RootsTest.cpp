@@ -349,6 +349,11 @@ TEST(NonlinearSystem, AnUnsolvableSystemIsAnErrorAndXIsKept) {
   EXPECT_NE(What.find("probably a local minimum of |F| that is not a root"),
             std::string::npos)
       << What;
+  // ...with the condition estimate of the Jacobian 2x there.
+  EXPECT_NE(What.find("the Jacobian is singular or nearly so (condition "
+                      "estimate "),
+            std::string::npos)
+      << What;
   EXPECT_EQ(X[0], 0.7); // not the last iterate
   // Plain Newton wanders (x -> (x - 1/x) / 2 is chaotic): out of iterations.
   NonlinearOptions O;

@@ -149,6 +149,10 @@ public:
 
   /// Per-component absolute tolerances (relative tolerance RTol).
   void setTolerances(double RTol, const Eigen::VectorXd &ATol);
+  /// The most steps one solve() may take before it fails with "too much
+  /// work" (default 100000). Takes effect at the next (re)start.
+  void setMaxSteps(long Steps);
+  long maxSteps() const { return MaxSteps; }
   /// Declares each component differential or algebraic (default: read off
   /// F at the start, see variableTypes()).
   void setVariableTypes(const std::vector<DaeVariable> &Types);
@@ -247,6 +251,7 @@ private:
   DaeResidual F;
   DaeJacobianFunction Jac;
   double RTol;
+  long MaxSteps = 100000;
   Eigen::VectorXd ATol;
   std::vector<DaeVariable> Types;
   bool TypesDeclared = false;

@@ -59,8 +59,11 @@ const char *methodName(LinearMethod M);
 /// What a solve did.
 struct LinearSolveReport {
   LinearMethod Method = LinearMethod::Automatic; ///< the method used
-  /// An estimate of the 1-norm condition number (1/rcond) where the method
-  /// gives one cheaply, else NaN.
+  /// An estimate of the condition number: the 1-norm one (1/rcond) for LU,
+  /// Cholesky, banded and triangular solves; for QR, LeastSquares and
+  /// SparseQR the ratio of the largest to the smallest |R_ii| (of the
+  /// rank-r part for LeastSquares), a lower bound of the 2-norm one;
+  /// NaN for SparseLU, which gives none cheaply.
   double ConditionEstimate = 0.0;
   Eigen::Index Rank = 0;     ///< the numerical rank (least-squares methods)
   double ResidualNorm = 0.0; ///< |A x - b|

@@ -96,7 +96,8 @@ struct OdeStatistics {
   double LastStep = 0;
 };
 
-/// An integrator failure: the method, where, and what to try.
+/// An integrator failure: the method, where (x and the step size it was
+/// trying), what SUNDIALS reported, and what to try.
 class OdeError : public Error {
 public:
   using Error::Error;
@@ -122,6 +123,12 @@ public:
   /// 2 only take it away; 2 is the choice there. Takes effect at the next
   /// (re)start.
   void setMaxOrder(int Order);
+  /// The most steps one solve(), or step() called again and again towards
+  /// the same XMax, may take before it fails with "too much work" (default
+  /// 100000; Euler's fixed steps are never limited by solve()). Takes
+  /// effect at the next (re)start.
+  void setMaxSteps(long Steps);
+  long maxSteps() const { return MaxSteps; }
   /// BDFKrylov: the largest Krylov subspace GMRES builds per Newton system
   /// (0: SUNDIALS' default, 5). Takes effect at the next (re)start.
   void setKrylovDimension(int MaxL);
@@ -209,6 +216,10 @@ private:
   double LinearToleranceFactor = 0;
   OdePreconditioner Preconditioner;
   int MaxOrder = 0;
+  long MaxSteps = 100000;
+  /// step(): the XMax of the last calls and how many steps towards it.
+  double StepsTarget = 0;
+  long StepsTowards = 0;
   int RootCount = 0;
   OdeRootFunction G;
   std::vector<int> Roots;
