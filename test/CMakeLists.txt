@@ -24,6 +24,13 @@ add_subdirectory(passthrough)
 add_subdirectory(cmake)
 add_subdirectory(viewer)
 
+# docs/failures.md lists every failure message: ocepp's diagnostic ids and the
+# runtime's exception classes and message origins, extracted from the sources.
+add_test(NAME docs.failures
+         COMMAND ${Python3_EXECUTABLE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_failures.py
+                 ${PROJECT_SOURCE_DIR})
+
 # Style: every C++ source is clang-format clean (.clang-format at the root).
 find_program(OCE_CLANG_FORMAT NAMES clang-format clang-format-16 clang-format-14)
 if(OCE_CLANG_FORMAT)
