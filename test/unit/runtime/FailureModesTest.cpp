@@ -7,6 +7,9 @@
 //
 //===----------------------------------------------------------------------===//
 
+#include "oce/approaches/OptPath.h"
+#include "oce/approaches/StationRoute.h"
+#include "oce/approaches/Variational.h"
 #include "oce/generic/Dae.h"
 #include "oce/generic/LinearSystem.h"
 #include "oce/generic/Ode.h"
@@ -19,6 +22,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -250,6 +254,72 @@ TEST(LinearSystemFailure, QRMethodsReportAConditionEstimate) {
       EXPECT_TRUE(has(E.what(), "rank 2 of 3 columns")) << E.what();
     }
   }
+}
+
+/// The message of the OptimizationError that Run throws, checked to name
+/// the solver, the iterations and the final cost, and what to try.
+template <typename F> std::string optimizationError(F Run) {
+  try {
+    Run();
+  } catch (const oce::OptimizationError &E) {
+    EXPECT_GT(E.lastIterate().size(), 0); // for a restart, not as an answer
+    return E.what();
+  }
+  ADD_FAILURE() << "expected an OptimizationError";
+  return "";
+}
+
+TEST(OptimizationFailure, ACurveOutOfIterationsIsAnErrorNotAnAnswer) {
+  // The brachistochrone's integrand from a straight start: three BFGS
+  // iterations are far too few.
+  oce::VariationalProblem P(0.0, 0.0, 1.0, -0.6, 40);
+  P.setIntegrand([](double, const auto &Y, const auto &YP) {
+    using std::sqrt;
+    return sqrt((1.0 + YP * YP) / (1e-3 - Y));
+  });
+  oce::OptimizationOptions O = oce::VariationalProblem::defaultOptions();
+  O.MaxIterations = 3;
+  const std::string E = optimizationError(
+      [&] { P.minimize(oce::OptimizationMethod::Automatic, O); });
+  EXPECT_TRUE(has(E, "minimize (BFGS, ")) << E;
+  EXPECT_TRUE(has(E, "did not converge in 3 iterations (MaxIterations 3)"))
+      << E;
+  EXPECT_TRUE(has(E, "last iterate: objective ")) << E;
+  EXPECT_TRUE(has(E, "raise OptimizationOptions::MaxIterations")) << E;
+}
+
+TEST(OptimizationFailure, AnOptimisedPathOutOfIterationsIsAnError) {
+  oce::OptPathOptions O;
+  O.Points = 20;
+  O.Solver.MaxIterations = 2;
+  O.Solver.MaxEvaluations = 5;
+  const oce::LinPath Start(
+      {oce::Vector3(-2, 0, 0), oce::Vector3(0, 1.6, 0), oce::Vector3(2, 0, 0)},
+      {0.0, 1.0, 2.0});
+  const std::string E = optimizationError([&] {
+    oce::OptPath Path(Start,
+                      {oce::Obstacle::cylinder(oce::Vector3(0, 0, 0),
+                                               oce::Vector3(0, 0, 1), 1.0)},
+                      O);
+  });
+  EXPECT_TRUE(has(E, "minimize (")) << E;
+  EXPECT_TRUE(has(E, "last iterate: objective ")) << E;
+  EXPECT_TRUE(has(E, "constraint violation ")) << E;
+  EXPECT_TRUE(has(E, "raise OptimizationOptions::Max")) << E;
+}
+
+TEST(OptimizationFailure, ASmoothRouteOutOfIterationsIsAnError) {
+  const std::vector<oce::Vector3> Stations{
+      oce::Vector3(0, 0, 0), oce::Vector3(1, 2, 0), oce::Vector3(3, 1, 0),
+      oce::Vector3(2, -1, 0), oce::Vector3(4, 3, 0)};
+  oce::SmoothRouteOptions O;
+  O.Solver.MaxIterations = 1;
+  O.Solver.MaxEvaluations = 2;
+  const std::string E = optimizationError([&] {
+    oce::SmoothRoute Route(Stations, {0, 1, 2, 3, 4}, O);
+  });
+  EXPECT_TRUE(has(E, "minimize (")) << E;
+  EXPECT_TRUE(has(E, "last iterate: objective ")) << E;
 }
 
 } // namespace
