@@ -9,6 +9,7 @@ add_executable(oce_runtime_tests
   runtime/RotationTest.cpp
   runtime/SpringLanesTest.cpp
   runtime/OdeTest.cpp
+  runtime/FailureModesTest.cpp
   runtime/NVectorKernelsTest.cpp
   runtime/DaeTest.cpp
   runtime/OptimizeTest.cpp
