@@ -83,3 +83,33 @@ gtest_discover_tests(oce_eventgraph_tests TEST_PREFIX "eventgraph.")
 oce_add_executable(oce_constraint_tests constraints/ConstraintSyntaxTest.oce)
 target_link_libraries(oce_constraint_tests PRIVATE OCE::stdlib GTest::gtest_main)
 gtest_discover_tests(oce_constraint_tests TEST_PREFIX "constraints.")
+
+# Scale (issue 9, item 5): an event graph of 10,000 units and an
+# inverse-dynamics system of 100,000 constraint rows, run at full size against
+# closed forms. A program of their own, so that they can be run (and timed,
+# by bench/) apart from the rest.
+add_executable(oce_scale_tests scale/EventGraphScaleTest.cpp)
+target_link_libraries(oce_scale_tests PRIVATE OCE::runtime GTest::gtest_main)
+gtest_discover_tests(oce_scale_tests TEST_PREFIX "scale.")
+
+# The same ring in the eventgraph syntax, written at build time by
+# generate_ring.py, through ocepp, built and run. At 1,000 units: g++'s time
+# on the lowered C++ grows faster than its size (9 s at 1,000 units, 20 s at
+# 2,000, minutes at 10,000; docs/performance.md). The 10,000-unit file goes
+# through ocepp in test/lit/eventgraph/scale.test.
+set(_ring_oce ${CMAKE_CURRENT_BINARY_DIR}/scale/EventGraphRing.oce)
+add_custom_command(OUTPUT ${_ring_oce}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/scale
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/generate_ring.py
+          1000 2 ${_ring_oce}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scale/generate_ring.py
+  COMMENT "generate_ring.py: a 1,000-unit eventgraph"
+  VERBATIM)
+oce_add_executable(oce_scale_ocepp_tests ${_ring_oce})
+# A test needs no optimisation, and g++ -O2 on one function of thousands of
+# statements takes several times longer.
+target_compile_options(oce_scale_ocepp_tests PRIVATE -O0)
+target_include_directories(oce_scale_ocepp_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/scale)
+target_link_libraries(oce_scale_ocepp_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(oce_scale_ocepp_tests TEST_PREFIX "scale.")

@@ -490,8 +490,10 @@ private:
     case BehaviorKind::Instant:
       replace(From, end(Open) - From,
               Add + ", ::std::make_unique<::oce::InstantBehavior>(" + Quoted +
-                  ", [&](const ::oce::Clock &oce_clock) { " + TimeDeclarations);
-      replace(Tail, TailLength, "}));");
+                  ", ::oce::lowered<void>([&](const ::oce::Clock &oce_clock) "
+                  "{ " +
+                  TimeDeclarations);
+      replace(Tail, TailLength, "})));");
       break;
     case BehaviorKind::Kinematic: {
       bool Step = Args.size() == 2;
@@ -682,8 +684,8 @@ private:
       while (Root->K == GuardNode::Paren && Root->HasComparison)
         Root = Root->L.get();
       if (P.T.Discrete) {
-        Head += "::oce::Condition::discrete([&](const ::oce::Clock "
-                "&oce_clock) -> bool { ";
+        Head += "::oce::Condition::discrete(::oce::lowered<bool>([&](const "
+                "::oce::Clock &oce_clock) -> bool { ";
         Head += TimeDeclarations;
         Head += "return static_cast<bool>(";
         Tail = ");";
@@ -691,12 +693,13 @@ private:
         Head += Root->K == GuardNode::Compare && Root->Cmp == GuardNode::Equal
                     ? "::oce::Condition::either("
                     : "::oce::Condition::rising(";
-        Head += "[&](const ::oce::Clock &oce_clock) -> double { ";
+        Head += "::oce::lowered<double>([&](const ::oce::Clock &oce_clock) "
+                "-> double { ";
         Head += TimeDeclarations;
         Head += "return ";
         Tail = ";";
       }
-      Tail += " }, \"" + cString(P.T.Guard) + "\"), " + ToUnit + ");";
+      Tail += " }), \"" + cString(P.T.Guard) + "\"), " + ToUnit + ");";
       replace(From, end(GuardB - 1) - From, Head);
       if (P.T.Discrete)
         recordComparisons(*Guard, P.T.Guard);

@@ -93,23 +93,21 @@ EventUnit &EventGraph::addUnit(std::string N, std::unique_ptr<Behavior> B) {
 void EventGraph::addUnit(EventUnit &U) { node(U); }
 
 EventGraph::Node &EventGraph::node(EventUnit &U) {
-  for (Node &N : Nodes)
-    if (N.Unit == &U)
-      return N;
-  if (&U != StopUnit.get())
-    for (const Node &N : Nodes)
-      if (N.Unit->name() == U.name())
-        throw EventError("event graph '" + name() + "': two units named '" +
-                         U.name() + "'");
+  auto Found = NodeIndex.find(&U);
+  if (Found != NodeIndex.end())
+    return Nodes[Found->second];
+  if (&U != StopUnit.get() && Names.count(U.name()))
+    throw EventError("event graph '" + name() + "': two units named '" +
+                     U.name() + "'");
+  Names.insert(U.name());
+  NodeIndex.emplace(&U, Nodes.size());
   Nodes.push_back(Node{&U, {}, nullptr});
   return Nodes.back();
 }
 
 const EventGraph::Node *EventGraph::findNode(const EventUnit &U) const {
-  for (const Node &N : Nodes)
-    if (N.Unit == &U)
-      return &N;
-  return nullptr;
+  auto Found = NodeIndex.find(&U);
+  return Found == NodeIndex.end() ? nullptr : &Nodes[Found->second];
 }
 
 void EventGraph::start(EventUnit &U) {
@@ -159,10 +157,8 @@ void EventGraph::validate() const {
   if (!Start)
     throw EventError(G + "no start unit");
   auto Index = [&](const EventUnit *U) {
-    for (std::size_t I = 0; I < Nodes.size(); ++I)
-      if (Nodes[I].Unit == U)
-        return I;
-    return Nodes.size();
+    auto Found = NodeIndex.find(U);
+    return Found == NodeIndex.end() ? Nodes.size() : Found->second;
   };
   // Reachability from the start.
   std::vector<bool> Seen(Nodes.size(), false);
@@ -205,38 +201,50 @@ void EventGraph::validate() const {
       Inner->validate();
   }
   // Cycles of zero-time units joined by unconditional transitions would
-  // never let time pass: depth-first search for a back edge.
+  // never let time pass: depth-first search for a back edge, with an
+  // explicit stack (a chain of many zero-time units must not exhaust the
+  // machine's).
   std::vector<int> Colour(Nodes.size(), 0);
-  std::vector<std::size_t> Path;
-  std::function<void(std::size_t)> Visit = [&](std::size_t I) {
-    Colour[I] = 1;
-    Path.push_back(I);
-    const Node &N = Nodes[I];
-    if (N.Unit->behavior().kind() == Kind::Instant)
-      for (const Edge &E : N.Out) {
-        if (!E.Always)
-          continue;
-        std::size_t J = Index(E.To);
-        if (Nodes[J].Unit->behavior().kind() != Kind::Instant ||
-            Nodes[J].Unit == StopUnit.get())
-          continue;
-        if (Colour[J] == 1) {
-          std::string Cycle;
-          auto It = std::find(Path.begin(), Path.end(), J);
-          for (; It != Path.end(); ++It)
-            Cycle += Nodes[*It].Unit->name() + " -> ";
-          throw EventError(G + "zero-time cycle with no condition: " + Cycle +
-                           Nodes[J].Unit->name());
-        }
-        if (Colour[J] == 0)
-          Visit(J);
-      }
-    Path.pop_back();
-    Colour[I] = 2;
+  struct Frame {
+    std::size_t Node, NextEdge;
   };
-  for (std::size_t I = 0; I < Nodes.size(); ++I)
-    if (Colour[I] == 0)
-      Visit(I);
+  std::vector<Frame> Path;
+  for (std::size_t Root = 0; Root < Nodes.size(); ++Root) {
+    if (Colour[Root] != 0)
+      continue;
+    Colour[Root] = 1;
+    Path.push_back({Root, 0});
+    while (!Path.empty()) {
+      Frame &F = Path.back();
+      const Node &N = Nodes[F.Node];
+      const bool Instant = N.Unit->behavior().kind() == Kind::Instant;
+      if (!Instant || F.NextEdge == N.Out.size()) {
+        Colour[F.Node] = 2;
+        Path.pop_back();
+        continue;
+      }
+      const Edge &E = N.Out[F.NextEdge++];
+      if (!E.Always)
+        continue;
+      std::size_t J = Index(E.To);
+      if (Nodes[J].Unit->behavior().kind() != Kind::Instant ||
+          Nodes[J].Unit == StopUnit.get())
+        continue;
+      if (Colour[J] == 1) {
+        std::string Cycle;
+        auto It = std::find_if(Path.begin(), Path.end(),
+                               [J](const Frame &P) { return P.Node == J; });
+        for (; It != Path.end(); ++It)
+          Cycle += Nodes[It->Node].Unit->name() + " -> ";
+        throw EventError(G + "zero-time cycle with no condition: " + Cycle +
+                         Nodes[J].Unit->name());
+      }
+      if (Colour[J] == 0) {
+        Colour[J] = 1;
+        Path.push_back({J, 0}); // F is not used after this
+      }
+    }
+  }
 }
 
 //===--- The engine -------------------------------------------------------===//
@@ -264,19 +272,56 @@ struct EventGraph::Engine {
   std::optional<Pending> Next;
   bool Jumped = false; ///< the last step() jumped over a Zeno accumulation
 
-  /// Times of the events out of each unit (for Zeno), and the units entered
-  /// since the last event out of it (to name a cycle).
+  /// Times of the events out of each unit (for Zeno), and the first
+  /// TrailLength units entered since the last event out of it (to name a
+  /// cycle), as node indices.
   std::vector<std::vector<double>> History;
   std::vector<double> First; ///< the first event out of each unit
-  std::vector<std::vector<std::string>> Trail;
+  static constexpr std::size_t TrailLength = 16;
+  std::vector<std::vector<std::size_t>> Trail;
+  /// The units whose trail is shorter than TrailLength: only those grow
+  /// when a unit is entered, so that entering a unit does not cost a visit
+  /// of every unit of the graph.
+  std::vector<std::size_t> Open;
+  std::vector<char> IsOpen;
   /// The units entered between the last two events out of each unit: when
   /// the way round changes, a new series of events begins.
-  std::vector<std::vector<std::string>> LastTrail;
+  std::vector<std::vector<std::size_t>> LastTrail;
 
   explicit Engine(EventGraph &G)
       : G(G), History(G.Nodes.size()),
         First(G.Nodes.size(), std::numeric_limits<double>::quiet_NaN()),
-        Trail(G.Nodes.size()), LastTrail(G.Nodes.size()) {}
+        Trail(G.Nodes.size()), IsOpen(G.Nodes.size(), 1),
+        LastTrail(G.Nodes.size()) {
+    Open.resize(G.Nodes.size());
+    for (std::size_t I = 0; I < Open.size(); ++I)
+      Open[I] = I;
+  }
+
+  /// \p N was entered: it joins every trail that is still open.
+  void entered(const Node *N) {
+    const std::size_t U = index(N);
+    for (std::size_t I = 0; I < Open.size();) {
+      std::vector<std::size_t> &Tr = Trail[Open[I]];
+      Tr.push_back(U);
+      if (Tr.size() < TrailLength) {
+        ++I;
+        continue;
+      }
+      IsOpen[Open[I]] = 0;
+      Open[I] = Open.back();
+      Open.pop_back();
+    }
+  }
+
+  /// An event out of unit \p U: its trail starts again.
+  void clearTrail(std::size_t U) {
+    Trail[U].clear();
+    if (!IsOpen[U]) {
+      IsOpen[U] = 1;
+      Open.push_back(U);
+    }
+  }
 
   std::size_t index(const Node *N) const {
     return static_cast<std::size_t>(N - G.Nodes.data());
@@ -316,9 +361,16 @@ struct EventGraph::Engine {
     }
   }
 
+  /// Samples up to this time do not arm a condition. The unit was entered
+  /// in the state just before an event, the pre-event end of a bracket
+  /// located to TimeTolerance: up to that far before the crossing, the
+  /// condition is still strictly on its pre-event side, and arming there
+  /// would fire the same crossing again an instant later (seen on a ring of
+  /// 10,000 units, t ~ 1e4: test/unit/scale).
   double rearmTime() const {
-    return EnteredAt + 8 * std::numeric_limits<double>::epsilon() *
-                           std::max(1.0, std::fabs(EnteredAt));
+    const double Window = std::max(8 * std::numeric_limits<double>::epsilon(),
+                                   2 * G.Options.TimeTolerance);
+    return EnteredAt + Window * std::max(1.0, std::fabs(EnteredAt));
   }
 
   void record(EventRecord R) {
@@ -339,9 +391,7 @@ struct EventGraph::Engine {
         G.Stopped = true;
         return;
       }
-      for (auto &Tr : Trail)
-        if (Tr.size() < 16)
-          Tr.push_back(N->Unit->name());
+      entered(N);
       Behavior &B = N->Unit->behavior();
       B.enter(T);
       const Edge *Taken = nullptr;
@@ -625,14 +675,13 @@ struct EventGraph::Engine {
       return;
     // The target declared on this unit, or on another unit of the cycle.
     EventUnit *To = Cur->ZenoTo;
-    for (const std::string &Name : Trail[U])
-      for (const Node &Other : G.Nodes)
-        if (!To && Other.ZenoTo && Other.Unit->name() == Name)
-          To = Other.ZenoTo;
+    for (std::size_t Other : Trail[U])
+      if (!To)
+        To = G.Nodes[Other].ZenoTo;
     if (!To) {
       std::string Cycle;
-      for (const std::string &S : Trail[U])
-        Cycle += " -> " + S;
+      for (std::size_t Other : Trail[U])
+        Cycle += " -> " + G.Nodes[Other].Unit->name();
       throw EventError("event graph '" + G.name() + "': events accumulate " +
                        (Chatter ? "(chattering) at t = " + timeText(P.Time)
                                 : "(Zeno) towards t = " + timeText(Target)) +
@@ -655,7 +704,7 @@ struct EventGraph::Engine {
       History[index(Cur)].clear();
       First[index(Cur)] = std::numeric_limits<double>::quiet_NaN();
     }
-    Trail[index(Cur)].clear();
+    clearTrail(index(Cur));
     enter(&G.node(*P.To), P.Time);
   }
 };

@@ -21,6 +21,7 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -88,6 +89,38 @@ template <typename Q, typename = decltype(static_cast<double>(
                           std::declval<const Q &>().value))>
 double guard_value(const Q &X) {
   return static_cast<double>(X.value);
+}
+
+/// What ocepp's lowering wraps each guard and instant body in: the body is
+/// a lambda of a type of its own, and converting every such lambda to a
+/// std::function instantiates std::function's machinery for each (in a
+/// 10,000-unit graph, 20,000 times: 8 ms and 260 KB of Clang's time and
+/// memory each, and as much again in the C++ compiler). A LoweredFunction
+/// is one type per result: it keeps the lambda on the heap and calls it
+/// through a function pointer, so that only two small function templates
+/// are instantiated per lambda.
+template <typename R> class LoweredFunction {
+public:
+  template <typename L>
+  explicit LoweredFunction(L F)
+      : Closure(static_cast<void *>(new L(static_cast<L &&>(F))), &destroy<L>),
+        Call(&call<L>) {}
+  R operator()(const Clock &C) const { return Call(Closure.get(), C); }
+
+private:
+  template <typename L> static void destroy(void *P) {
+    delete static_cast<L *>(P);
+  }
+  template <typename L> static R call(const void *P, const Clock &C) {
+    return (*static_cast<const L *>(P))(C);
+  }
+  std::shared_ptr<void> Closure; ///< shared: a std::function copies it
+  R (*Call)(const void *, const Clock &);
+};
+
+/// `lowered<double>([&](const Clock &) -> double { ... })`.
+template <typename R, typename L> LoweredFunction<R> lowered(L F) {
+  return LoweredFunction<R>(static_cast<L &&>(F));
 }
 
 /// The truth function of `L && R`: the smaller one (NaN if either is).

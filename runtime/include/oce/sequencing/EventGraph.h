@@ -48,6 +48,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace oce {
@@ -210,6 +212,10 @@ private:
   std::deque<EventUnit> Owned;
   std::unique_ptr<EventUnit> StopUnit;
   std::vector<Node> Nodes;
+  /// Each unit's node, and the names taken: a graph of many units is built
+  /// and run without searching its nodes.
+  std::unordered_map<const EventUnit *, std::size_t> NodeIndex;
+  std::unordered_set<std::string> Names;
   EventUnit *Start = nullptr;
   EventOptions Options;
   EventFunction EventHook;
