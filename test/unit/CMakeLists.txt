@@ -88,7 +88,8 @@ gtest_discover_tests(oce_constraint_tests TEST_PREFIX "constraints.")
 # inverse-dynamics system of 100,000 constraint rows, run at full size against
 # closed forms. A program of their own, so that they can be run (and timed,
 # by bench/) apart from the rest.
-add_executable(oce_scale_tests scale/EventGraphScaleTest.cpp)
+add_executable(oce_scale_tests scale/EventGraphScaleTest.cpp
+                               scale/ConstraintScaleTest.cpp)
 target_link_libraries(oce_scale_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_scale_tests TEST_PREFIX "scale.")
 

@@ -30,6 +30,8 @@ struct InverseDynamics::Solver {
   /// factorises it in place, without copying or permuting it at each call.
   std::vector<int> RowOf;
   int Rows = 0;
+  /// Each constraint's number, for lambda().
+  std::unordered_map<const ID_Constraint *, int> Number;
   std::vector<ConstraintTerms> Terms;
   std::vector<Eigen::VectorXd> Pos, Vel, Acc;
   std::vector<bool> ThreeRows; ///< rows() == 3: the fixed-size path
@@ -66,7 +68,7 @@ InverseDynamics::InverseDynamics() : OCE_Object("system") {}
 InverseDynamics::~InverseDynamics() = default;
 
 void InverseDynamics::add_body(ID_Body &B) {
-  if (std::find(Bodies.begin(), Bodies.end(), &B) != Bodies.end())
+  if (!Added.insert(&B).second)
     throw Error("InverseDynamics: " + B.describe() + " added twice");
   Bodies.push_back(&B);
   Started = false;
@@ -161,7 +163,9 @@ void InverseDynamics::prepare() {
   S->Acc.resize(NC);
   S->ThreeRows.resize(NC);
   S->Identity.resize(NC);
+  S->Number.reserve(NC);
   for (int C = 0; C < NC; ++C) {
+    S->Number.emplace(Constraints[C], C);
     const auto &Pts = Constraints[C]->points();
     for (std::size_t P = 0; P < Pts.size(); ++P) {
       auto It = Index.find(&Pts[P]->body());
@@ -527,9 +531,11 @@ Eigen::VectorXd InverseDynamics::deviation(const ID_Constraint &C) const {
 }
 
 Eigen::VectorXd InverseDynamics::lambda(const ID_Constraint &C) const {
-  for (std::size_t I = 0; I < Constraints.size(); ++I)
-    if (Constraints[I] == &C && S)
-      return S->Lambda.segment(S->RowOf[I], C.rows());
+  if (S) {
+    auto It = S->Number.find(&C);
+    if (It != S->Number.end())
+      return S->Lambda.segment(S->RowOf[It->second], C.rows());
+  }
   throw Error("InverseDynamics::lambda: constraint '" + C.name() +
               "' is not in the system (or nothing was solved yet)");
 }

@@ -37,6 +37,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace oce {
@@ -136,6 +137,7 @@ private:
   void warn(const std::string &Message);
 
   std::vector<ID_Body *> Bodies;
+  std::unordered_set<const ID_Body *> Added; ///< Bodies, to find one at once
   std::vector<ID_Constraint *> Constraints;
   std::vector<std::unique_ptr<ID_Constraint>> Owned;
   std::vector<int> Offsets; ///< each body's place in the state vector
