@@ -107,3 +107,10 @@ target_link_libraries(oce_cube_bench PRIVATE OCE::runtime)
 # 1 and 2 threads; figures and method in docs/partitioning.md.
 add_executable(oce_partitioning_bench partitioning/IndependentBench.cpp)
 target_link_libraries(oce_partitioning_bench PRIVATE OCE::runtime)
+
+# Scale (issue 9, item 5): event graphs and constraint systems by size; the
+# sizes of docs/performance.md are run by scale/run.sh.
+add_executable(oce_scale_bench scale/ScaleBench.cpp)
+target_include_directories(oce_scale_bench PRIVATE
+  ${PROJECT_SOURCE_DIR}/test/unit/scale)
+target_link_libraries(oce_scale_bench PRIVATE OCE::runtime)
