@@ -26,6 +26,8 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(OCEDependencies)
 include(OCEViewer)
+# OCE_FUZZ: libFuzzer targets of ocepp (test/fuzz, docs/fuzzing.md).
+include(Fuzzing)
 
 # The CMake functions users call (oce_add_executable); stdlib and samples use
 # them from the build tree exactly as an installed package provides them.

@@ -5,6 +5,7 @@ file(GLOB_RECURSE sources
   ${SOURCE_DIR}/runtime/*.cpp ${SOURCE_DIR}/runtime/*.h
   ${SOURCE_DIR}/test/unit/*.cpp ${SOURCE_DIR}/test/unit/*.h
   ${SOURCE_DIR}/test/viewer/*.cpp ${SOURCE_DIR}/test/pictures/*.cpp
+  ${SOURCE_DIR}/test/fuzz/*.cpp ${SOURCE_DIR}/test/fuzz/*.h
   ${SOURCE_DIR}/bench/*.cpp)
 set(bad "")
 foreach(f IN LISTS sources)

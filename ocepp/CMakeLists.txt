@@ -53,6 +53,8 @@ endif()
 target_compile_options(ocepp_lib PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # The shared libraries Debian ships: one clang-cpp, one LLVM.
 target_link_libraries(ocepp_lib PUBLIC clang-cpp LLVM)
+# Coverage and sanitizers for the fuzz targets (OCE_FUZZ, cmake/Fuzzing.cmake).
+oce_fuzz_instrument(ocepp_lib)
 
 add_executable(ocepp tools/ocepp/ocepp.cpp)
 target_link_libraries(ocepp PRIVATE ocepp_lib)

@@ -23,6 +23,10 @@ add_subdirectory(pictures)
 add_subdirectory(passthrough)
 add_subdirectory(cmake)
 add_subdirectory(viewer)
+# libFuzzer targets of ocepp and their short runs (label "fuzz").
+if(OCE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # Style: every C++ source is clang-format clean (.clang-format at the root).
 find_program(OCE_CLANG_FORMAT NAMES clang-format clang-format-16 clang-format-14)

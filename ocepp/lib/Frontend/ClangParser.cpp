@@ -126,18 +126,20 @@ private:
 /// Runs the analysis action like tooling's FrontendActionFactory does, but
 /// lets Clang skip freeing the AST at the end, as the clang binary does
 /// (-disable-free, which tooling turns off): ocepp parses once and exits.
+/// Unless \p FreeMemory (ParseOptions::FreeMemory).
 class OneShotToolAction : public clang::tooling::ToolAction {
 public:
   OneShotToolAction(const PrepassResult &Prepass, const LocationMapper &Mapper,
                     llvm::ArrayRef<std::unique_ptr<Analysis>> Analyses,
-                    DiagnosticSink &Diags)
-      : Prepass(Prepass), Mapper(Mapper), Analyses(Analyses), Diags(Diags) {}
+                    DiagnosticSink &Diags, bool FreeMemory)
+      : Prepass(Prepass), Mapper(Mapper), Analyses(Analyses), Diags(Diags),
+        FreeMemory(FreeMemory) {}
 
   bool runInvocation(std::shared_ptr<clang::CompilerInvocation> Invocation,
                      clang::FileManager *Files,
                      std::shared_ptr<clang::PCHContainerOperations> PCH,
                      clang::DiagnosticConsumer *Consumer) override {
-    Invocation->getFrontendOpts().DisableFree = true;
+    Invocation->getFrontendOpts().DisableFree = !FreeMemory;
     clang::CompilerInstance Compiler(std::move(PCH));
     Compiler.setInvocation(std::move(Invocation));
     Compiler.setFileManager(Files);
@@ -154,6 +156,7 @@ private:
   const LocationMapper &Mapper;
   llvm::ArrayRef<std::unique_ptr<Analysis>> Analyses;
   DiagnosticSink &Diags;
+  bool FreeMemory;
 };
 
 std::string absolutePath(const std::string &Path) {
@@ -203,10 +206,11 @@ bool parseAndAnalyze(const SourceFile &Original, const PrepassResult &Prepass,
                      llvm::ArrayRef<std::unique_ptr<Analysis>> Analyses,
                      DiagnosticSink &Diags) {
   // The lowered text is a virtual file at the .oce's own path, over the real
-  // file system (for headers).
+  // file system (for headers) or the one the caller gave.
   std::string MainPath = absolutePath(Original.name());
   llvm::IntrusiveRefCntPtr<llvm::vfs::OverlayFileSystem> Overlay(
-      new llvm::vfs::OverlayFileSystem(llvm::vfs::getRealFileSystem()));
+      new llvm::vfs::OverlayFileSystem(
+          Opts.FileSystem ? Opts.FileSystem : llvm::vfs::getRealFileSystem()));
   llvm::IntrusiveRefCntPtr<llvm::vfs::InMemoryFileSystem> Memory(
       new llvm::vfs::InMemoryFileSystem);
   Overlay->pushOverlay(Memory);
@@ -218,7 +222,7 @@ bool parseAndAnalyze(const SourceFile &Original, const PrepassResult &Prepass,
 
   LocationMapper Mapper(Original, Prepass.Lowered.Map);
   MappingConsumer Consumer(Mapper, Diags);
-  OneShotToolAction Action(Prepass, Mapper, Analyses, Diags);
+  OneShotToolAction Action(Prepass, Mapper, Analyses, Diags, Opts.FreeMemory);
   clang::tooling::ToolInvocation Invocation(
       clangCommandLine(Opts, MainPath), &Action, Files.get(),
       std::make_shared<clang::PCHContainerOperations>());

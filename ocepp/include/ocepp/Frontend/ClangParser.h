@@ -11,6 +11,8 @@
 #define OCEPP_FRONTEND_CLANGPARSER_H
 
 #include "llvm/ADT/ArrayRef.h"
+#include "llvm/ADT/IntrusiveRefCntPtr.h"
+#include "llvm/Support/VirtualFileSystem.h"
 
 #include <memory>
 #include <string>
@@ -33,6 +35,12 @@ struct ParseOptions {
   std::string DriverPath = "ocepp";   ///< argv[0] for Clang's driver
   std::string DepFile;                ///< make-style dependency file, or ""
   std::string DepTarget;              ///< its target (the output file)
+  /// Where headers are read from; the real file system when null.
+  llvm::IntrusiveRefCntPtr<llvm::vfs::FileSystem> FileSystem;
+  /// Free the AST when done. ocepp parses once and exits, so it lets Clang
+  /// skip that, as the clang binary does; a program that parses again and
+  /// again in one process (the end-to-end fuzz target) must free.
+  bool FreeMemory = false;
 };
 
 /// The arguments ocepp gives Clang's driver for \p MainFile.

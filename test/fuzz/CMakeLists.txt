@@ -1,0 +1,54 @@
+# libFuzzer targets of ocepp's stages (OCE_FUZZ, cmake/Fuzzing.cmake). Each
+# target has a seed corpus (corpus/<target>, from the lit tests), the
+# dialect's words as a dictionary (ocepp.dict), and the inputs that once
+# broke it (regressions/<target>). docs/fuzzing.md says how to run them.
+
+# Seconds each short run (ctest label "fuzz") fuzzes for.
+set(OCE_FUZZ_SECONDS 30 CACHE STRING
+    "How long each fuzz target runs in the ctest fuzz tests (seconds)")
+
+set(_oce_fuzz_targets
+  prepass PrepassFuzzer.cpp
+  dimension_spec DimensionSpecFuzzer.cpp
+  syntax_lowering SyntaxLoweringFuzzer.cpp
+  ocepp OceppFuzzer.cpp)
+
+while(_oce_fuzz_targets)
+  list(POP_FRONT _oce_fuzz_targets name source)
+  set(target fuzz_${name})
+  oce_add_fuzz_target(${target} ${source})
+  target_link_libraries(${target} PRIVATE ocepp_lib)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  list(APPEND _oce_fuzz_all ${target})
+
+  # A short run over a copy of the corpus in the build tree: the source tree
+  # is never written, and what the run finds stays in fuzz/<name>/.
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_test(NAME fuzz.${name}
+           COMMAND ${CMAKE_COMMAND}
+                   -DFUZZER=$<TARGET_FILE:${target}>
+                   -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
+                   -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/ocepp.dict
+                   -DWORK=${work}
+                   -DSECONDS=${OCE_FUZZ_SECONDS}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake)
+  math(EXPR _timeout "${OCE_FUZZ_SECONDS} * 3 + 120")
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz"
+                       TIMEOUT ${_timeout} RUN_SERIAL TRUE)
+
+  # The inputs that once crashed the target or broke one of its properties,
+  # each run once.
+  file(GLOB _regressions CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
+  if(_regressions)
+    add_test(NAME fuzz.${name}.regressions
+             COMMAND ${CMAKE_COMMAND} -E env
+                     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+                     $<TARGET_FILE:${target}> -runs=1 ${_regressions})
+    set_tests_properties(fuzz.${name}.regressions PROPERTIES
+                         LABELS "fuzz" TIMEOUT 120)
+  endif()
+endwhile()
+
+# Building only the fuzz targets: cmake --build build-fuzz --target fuzz
+add_custom_target(fuzz DEPENDS ${_oce_fuzz_all})
