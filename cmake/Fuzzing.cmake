@@ -39,11 +39,15 @@ if(OCE_FUZZ)
 endif()
 
 # The sanitizers the fuzz targets and their library need beyond what
-# OCE_SANITIZE already applies to the whole build.
-set(_oce_fuzz_sanitizers "")
-if(NOT OCE_SANITIZE)
-  set(_oce_fuzz_sanitizers address,undefined)
-endif()
+# OCE_SANITIZE already applies to the whole build (read when the targets are
+# made, so that the order of the includes does not matter).
+macro(_oce_fuzz_sanitizers out)
+  if(OCE_SANITIZE)
+    set(${out} "")
+  else()
+    set(${out} address,undefined)
+  endif()
+endmacro()
 
 # Instruments library \p target, code under test, for the fuzz targets:
 # coverage for libFuzzer, and the sanitizers for it and whatever links it.
@@ -52,11 +56,12 @@ function(oce_fuzz_instrument target)
     return()
   endif()
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
-  if(_oce_fuzz_sanitizers)
+  _oce_fuzz_sanitizers(sanitizers)
+  if(sanitizers)
     target_compile_options(${target} PRIVATE
-      -fsanitize=${_oce_fuzz_sanitizers} -fno-sanitize-recover=undefined
+      -fsanitize=${sanitizers} -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
-    target_link_options(${target} INTERFACE -fsanitize=${_oce_fuzz_sanitizers})
+    target_link_options(${target} INTERFACE -fsanitize=${sanitizers})
   endif()
 endfunction()
 
@@ -64,11 +69,12 @@ endfunction()
 # libFuzzer's main drives.
 function(oce_add_fuzz_target target)
   add_executable(${target} ${ARGN})
-  set(_flags -fsanitize=fuzzer)
-  if(_oce_fuzz_sanitizers)
-    string(APPEND _flags ",${_oce_fuzz_sanitizers}")
+  set(flags -fsanitize=fuzzer)
+  _oce_fuzz_sanitizers(sanitizers)
+  if(sanitizers)
+    string(APPEND flags ",${sanitizers}")
   endif()
-  target_compile_options(${target} PRIVATE ${_flags}
+  target_compile_options(${target} PRIVATE ${flags}
     -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_link_options(${target} PRIVATE ${_flags})
+  target_link_options(${target} PRIVATE ${flags})
 endfunction()

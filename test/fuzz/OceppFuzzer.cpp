@@ -10,6 +10,8 @@
 //  - ocepp either succeeds or reports an error: stage 1 failing reports one,
 //    and Clang that could not run reports why;
 //  - every diagnostic about the file names a line and column it has;
+//  - -verify (the expected-... comments of the input against the run's
+//    diagnostics) reports every mismatch it finds;
 //  - when no error was reported, the C++ ocepp emits (#line directives and
 //    all) parses again without an error: ocepp never emits C++ it did not
 //    check.
@@ -24,6 +26,7 @@
 #include "ocepp/Frontend/ClangParser.h"
 #include "ocepp/Prepass/ConstraintLowering.h"
 #include "ocepp/Prepass/EventGraphLowering.h"
+#include "ocepp/Verify/Verifier.h"
 
 #include "llvm/Support/MemoryBuffer.h"
 #include "llvm/Support/VirtualFileSystem.h"
@@ -127,6 +130,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   }
   checkLevels(Diags);
   checkLocations(File, Diags);
+
+  // -verify over the same run: a mismatch is always reported.
+  DiagnosticSink Report(OS);
+  Report.setBuffering(true);
+  VerifyDirectives Directives =
+      parseVerifyDirectives(File, Prepass.Tokens, Report);
+  bool Agree = verifyDiagnostics(Directives, Diags.diagnostics(), Report);
+  OCE_FUZZ_CHECK(Agree || Report.hasErrors(),
+                 "-verify failed without reporting why");
   if (Diags.hasErrors())
     return 0;
 

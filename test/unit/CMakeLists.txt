@@ -63,7 +63,8 @@ add_executable(ocepp_unit_tests
   ocepp/VerifierTest.cpp
   ocepp/DimensionTest.cpp
   ocepp/ConstraintTest.cpp
-  ocepp/EventGraphTest.cpp)
+  ocepp/EventGraphTest.cpp
+  ocepp/ClangParserTest.cpp)
 target_link_libraries(ocepp_unit_tests PRIVATE ocepp_lib GTest::gtest_main)
 gtest_discover_tests(ocepp_unit_tests TEST_PREFIX "ocepp.")
 
