@@ -624,6 +624,8 @@ private:
     case BO_DivAssign:
       if (A.isKnown() && B.isKnown() && !B.D.isDimensionless()) {
         Dimension D = K == BO_MulAssign ? A.D * B.D : A.D / B.D;
+        if (D.isOutOfRange())
+          return named(D, E);
         report(Loc, DiagID::err_dim_compound,
                {K == BO_MulAssign ? "multiply" : "divide", describe(A, L),
                 describe(B, R), "[" + D.str() + "]"});
@@ -694,6 +696,10 @@ private:
 
   /// \p D as the result of \p E: named after E's type if it declares D.
   DimInfo named(const Dimension &D, const Expr *E) {
+    if (D.isOutOfRange()) {
+      report(E->getExprLoc(), DiagID::err_dim_power_range, {text(E)});
+      return DimInfo::poisoned();
+    }
     DimInfo T = fromType(E->getType());
     if (T.isKnown() && T.D == D)
       return T;

@@ -58,6 +58,8 @@ Dimension Dimension::fromPowers(const std::array<long, NumBase> &P) {
 }
 
 bool Dimension::isDimensionless() const {
+  if (OutOfRange)
+    return false;
   for (Rational P : Powers)
     if (!P.isZero())
       return false;
@@ -71,28 +73,65 @@ bool Dimension::isIntegral() const {
   return true;
 }
 
-Dimension Dimension::operator*(const Dimension &O) const {
+namespace {
+bool inRange(Rational P) {
+  return P.Num >= -Dimension::MaxPowerTerm &&
+         P.Num <= Dimension::MaxPowerTerm && P.Den <= Dimension::MaxPowerTerm;
+}
+} // namespace
+
+Dimension Dimension::outOfRange() {
   Dimension D;
-  for (unsigned I = 0; I < NumBase; ++I)
+  D.OutOfRange = true;
+  return D;
+}
+
+// Each operation checks its operands' powers and its results' against
+// MaxPowerTerm: with operands in range, the sums and products of Rational
+// are exact, and a result out of range says so instead of overflowing.
+Dimension Dimension::operator*(const Dimension &O) const {
+  if (OutOfRange || O.OutOfRange)
+    return outOfRange();
+  Dimension D;
+  for (unsigned I = 0; I < NumBase; ++I) {
+    if (!inRange(Powers[I]) || !inRange(O.Powers[I]))
+      return outOfRange();
     D.Powers[I] = Powers[I] + O.Powers[I];
+    if (!inRange(D.Powers[I]))
+      return outOfRange();
+  }
   return D;
 }
 
 Dimension Dimension::operator/(const Dimension &O) const {
-  Dimension D;
-  for (unsigned I = 0; I < NumBase; ++I)
-    D.Powers[I] = Powers[I] + -O.Powers[I];
-  return D;
+  if (O.OutOfRange)
+    return outOfRange();
+  Dimension Inverse;
+  for (unsigned I = 0; I < NumBase; ++I) {
+    if (!inRange(O.Powers[I]))
+      return outOfRange();
+    Inverse.Powers[I] = -O.Powers[I];
+  }
+  return *this * Inverse;
 }
 
 Dimension Dimension::pow(Rational P) const {
+  if (OutOfRange || !inRange(P))
+    return outOfRange();
   Dimension D;
-  for (unsigned I = 0; I < NumBase; ++I)
+  for (unsigned I = 0; I < NumBase; ++I) {
+    if (!inRange(Powers[I]))
+      return outOfRange();
     D.Powers[I] = Powers[I] * P;
+    if (!inRange(D.Powers[I]))
+      return outOfRange();
+  }
   return D;
 }
 
 std::string Dimension::str() const {
+  if (OutOfRange)
+    return "out of range";
   std::string S;
   for (unsigned I = 0; I < NumBase; ++I) {
     Rational P = Powers[I];

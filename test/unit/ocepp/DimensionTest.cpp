@@ -119,6 +119,35 @@ TEST(Dimension, PowersAreExactRationals) {
   EXPECT_EQ(D.str(), "K3/2");
 }
 
+TEST(Dimension, PowersBeyondTheRangeAreOutOfRangeNotOverflowed) {
+  // Found with the fuzz build (UBSan): pow of pow with huge exponents and
+  // sqrt nested 63 deep overflowed the powers' longs.
+  Dimension Length = dim(0, 1, 0);
+  Dimension Big = Length.pow(Rational(999999)).pow(Rational(999999));
+  EXPECT_TRUE(Big.isOutOfRange());
+  EXPECT_EQ(Big.str(), "out of range");
+  EXPECT_FALSE(Big.isDimensionless());
+  EXPECT_NE(Big, Dimension());
+  EXPECT_TRUE(Big.pow(Rational(0)).isOutOfRange()); // and stays so
+  EXPECT_TRUE((Big / Big).isOutOfRange());
+  EXPECT_TRUE((Length * Big).isOutOfRange());
+  Dimension Root = Length;
+  for (int I = 0; I < 30; ++I)
+    Root = Root.pow(Rational(1, 2));
+  EXPECT_FALSE(Root.isOutOfRange());
+  EXPECT_EQ(Root.power(1), Rational(1, Dimension::MaxPowerTerm));
+  EXPECT_TRUE(Root.pow(Rational(1, 2)).isOutOfRange());
+  // The edge: 2^30 is in range, a sum beyond it is not.
+  Dimension Edge = Length.pow(Rational(Dimension::MaxPowerTerm));
+  EXPECT_FALSE(Edge.isOutOfRange());
+  EXPECT_TRUE((Edge * Length).isOutOfRange());
+  EXPECT_EQ(Edge / Length, Length.pow(Rational(Dimension::MaxPowerTerm - 1)));
+  // A power set out of range by hand is caught by the next operation.
+  Dimension Hand;
+  Hand.setPower(0, Rational(Dimension::MaxPowerTerm + 1));
+  EXPECT_TRUE((Hand * Dimension()).isOutOfRange());
+}
+
 TEST(Dimension, IntegerPowersInLetterOrder) {
   auto P = dim(1, -1, 2, 0, 3, 0, -4).integerPowers();
   EXPECT_EQ(P, (std::array<long, Dimension::NumBase>{1, -1, 2, 0, 3, 0, -4}));

@@ -7,7 +7,10 @@
 //   N amount of substance, J luminous intensity.
 //
 // Powers are exact rationals, so sqrt(Area) is Length and sqrt(Length) is
-// L1/2 until it is squared again.
+// L1/2 until it is squared again. Their numerators and denominators stay
+// within MaxPowerTerm: a product, quotient or power whose result would not
+// (pow(pow(l, 999999), 999999), sqrt nested 31 deep) is out of range, a
+// state of its own that the dimension check reports, instead of overflowing.
 //
 //===----------------------------------------------------------------------===//
 #ifndef OCEPP_DIMENSION_DIMENSION_H
@@ -41,6 +44,9 @@ struct Rational {
 class Dimension {
 public:
   static constexpr unsigned NumBase = 7;
+  /// The largest numerator and denominator of a power (2^30, so that every
+  /// sum and product of two of them is exact in a long).
+  static constexpr long MaxPowerTerm = 1L << 30;
   /// "MLTIKNJ": the letter of each base dimension, in order.
   static constexpr const char *Letters = "MLTIKNJ";
 
@@ -52,20 +58,28 @@ public:
   void setPower(unsigned Base, Rational P) { Powers[Base] = P; }
   bool isDimensionless() const;
   bool isIntegral() const; ///< every power an integer
+  /// A result with a power beyond MaxPowerTerm (its powers are then zero);
+  /// anything computed from it is out of range too.
+  bool isOutOfRange() const { return OutOfRange; }
 
   Dimension operator*(const Dimension &O) const;
   Dimension operator/(const Dimension &O) const;
   Dimension pow(Rational P) const;
-  bool operator==(const Dimension &O) const { return Powers == O.Powers; }
+  bool operator==(const Dimension &O) const {
+    return Powers == O.Powers && OutOfRange == O.OutOfRange;
+  }
   bool operator!=(const Dimension &O) const { return !(*this == O); }
 
-  /// The declaration's notation: "MLT-2", "L1/2", "1" when dimensionless.
+  /// The declaration's notation: "MLT-2", "L1/2", "1" when dimensionless
+  /// ("out of range" when out of range).
   std::string str() const;
   /// Integer powers (only when isIntegral()).
   std::array<long, NumBase> integerPowers() const;
 
 private:
+  static Dimension outOfRange();
   std::array<Rational, NumBase> Powers{};
+  bool OutOfRange = false;
 };
 
 /// The index of base dimension letter \p C in Dimension::Letters, or -1.
