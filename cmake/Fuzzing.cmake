@@ -61,8 +61,11 @@ function(oce_fuzz_instrument target)
     target_compile_options(${target} PRIVATE
       -fsanitize=${sanitizers} -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
-    target_link_options(${target} INTERFACE -fsanitize=${sanitizers})
   endif()
+  # The sanitizer runtimes define the coverage callbacks, so whatever links
+  # the library (ocepp, its unit tests) links them too, whether or not
+  # OCE_SANITIZE already does.
+  target_link_options(${target} INTERFACE -fsanitize=address,undefined)
 endfunction()
 
 # A fuzz target: an executable of \p sources whose LLVMFuzzerTestOneInput
