@@ -23,6 +23,10 @@ add_subdirectory(pictures)
 add_subdirectory(passthrough)
 add_subdirectory(cmake)
 add_subdirectory(viewer)
+# libFuzzer targets of ocepp and their short runs (label "fuzz").
+if(OCE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # docs/failures.md lists every failure message: ocepp's diagnostic ids and the
 # runtime's exception classes and message origins, extracted from the sources.
