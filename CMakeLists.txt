@@ -24,6 +24,8 @@ option(OCE_BUILD_BENCH "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
+# Before any target: the sanitizer flags apply to everything compiled here.
+include(Sanitizers)
 include(OCEDependencies)
 include(OCEViewer)
 

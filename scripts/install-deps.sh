@@ -12,6 +12,10 @@ packages=(
   # ocepp: Clang/LLVM 16 LibTooling, lit and FileCheck, clang++-16 for comparisons
   clang-16 libclang-16-dev libclang-common-16-dev libclang-cpp16-dev llvm-16-dev
   llvm-16-tools
+  # the sanitized build (OCE_SANITIZE, the `sanitize` preset): Clang 16's
+  # ASan/UBSan/libFuzzer runtimes, and its OpenMP, which SUNDIALS' CMake
+  # package asks for when the compiler is Clang
+  libclang-rt-16-dev libomp-16-dev
   # runtime numerics
   libeigen3-dev libsundials-dev libceres-dev libnlopt-cxx-dev libboost-dev
   liblapack-dev

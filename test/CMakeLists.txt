@@ -11,6 +11,7 @@ set(OCEPP_PATH $<TARGET_FILE:ocepp>)
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET _eigen_inc 0 OCE_EIGEN_INCLUDE)
 set(OCE_RUNTIME_INCLUDE ${PROJECT_SOURCE_DIR}/runtime/include)
+string(JOIN " " OCE_LIT_CXX_FLAGS ${OCE_SANITIZE_FLAGS})
 set(OCE_BUILD_INCLUDES "${PROJECT_BINARY_DIR}/runtime/include -I ${PROJECT_BINARY_DIR}/stdlib/include")
 configure_file(lit/lit.site.cfg.py.in ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py.tmp @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py

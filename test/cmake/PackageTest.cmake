@@ -1,5 +1,8 @@
 # cmake -DOCE_BUILD_DIR=... -DCONSUMER_SOURCE=... -DWORK_DIR=... -DGENERATOR=...
+#       [-DCONSUMER_C_COMPILER=... -DCONSUMER_CXX_COMPILER=... -DCONSUMER_FLAGS=...]
 #       -P PackageTest.cmake
+# The CONSUMER_* variables (a sanitized OCE) build the user's project with
+# OCE's compilers, and CONSUMER_FLAGS on every compile and link.
 cmake_minimum_required(VERSION 3.25)
 
 function(run)
@@ -26,8 +29,18 @@ set(build ${WORK_DIR}/build)
 file(COPY ${CONSUMER_SOURCE}/ DESTINATION ${src})
 
 run(${CMAKE_COMMAND} --install ${OCE_BUILD_DIR} --prefix ${prefix})
+set(consumer_args "")
+if(CONSUMER_CXX_COMPILER)
+  list(APPEND consumer_args -DCMAKE_C_COMPILER=${CONSUMER_C_COMPILER}
+                            -DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER})
+endif()
+if(CONSUMER_FLAGS)
+  foreach(v C_FLAGS CXX_FLAGS EXE_LINKER_FLAGS SHARED_LINKER_FLAGS)
+    list(APPEND consumer_args "-DCMAKE_${v}=${CONSUMER_FLAGS}")
+  endforeach()
+endif()
 run(${CMAKE_COMMAND} -S ${src} -B ${build} -G "${GENERATOR}"
-    -DCMAKE_PREFIX_PATH=${prefix})
+    -DCMAKE_PREFIX_PATH=${prefix} ${consumer_args})
 run(${CMAKE_COMMAND} --build ${build})
 if(NOT last_output MATCHES "ocepp .*main\\.oce")
   message(FATAL_ERROR "the build did not run ocepp:\n${last_output}")
