@@ -233,8 +233,8 @@ GenericDae::GenericDae(int N, double T0, DaeResidual F, double Tol)
 
 GenericDae::GenericDae(int N, double T0, DaeResidual F, double Tol,
                        DaeJacobianFunction Jac)
-    : N(N), T0(T0), CurrentT(T0), F(std::move(F)), Jac(std::move(Jac)),
-      RTol(Tol), ATol(Eigen::VectorXd::Constant(N > 0 ? N : 0, Tol)) {
+    : N(N), CurrentT(T0), F(std::move(F)), Jac(std::move(Jac)), RTol(Tol),
+      ATol(Eigen::VectorXd::Constant(N > 0 ? N : 0, Tol)) {
   if (N <= 0)
     throw DaeError("GenericDae: the number of equations must be positive, "
                    "not " +

@@ -188,8 +188,8 @@ GenericOde::GenericOde(OdeMethod Method, int N, double X0, OdeFunction F,
                        double Tol)
     : Method(Method),
       Active(Method == OdeMethod::Automatic ? OdeMethod::Adams : Method),
-      SwitchX(std::numeric_limits<double>::quiet_NaN()), N(N), X0(X0),
-      CurrentX(X0), PrevX(X0), F(std::move(F)), RTol(Tol),
+      SwitchX(std::numeric_limits<double>::quiet_NaN()), N(N), CurrentX(X0),
+      PrevX(X0), F(std::move(F)), RTol(Tol),
       ATol(Eigen::VectorXd::Constant(N > 0 ? N : 0, Tol)) {
   if (N <= 0)
     throw OdeError("GenericOde: the number of equations must be positive, "

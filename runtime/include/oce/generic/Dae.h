@@ -243,7 +243,7 @@ private:
   void calculateInitialValues(double TNext);
 
   int N;
-  double T0, CurrentT;
+  double CurrentT;
   DaeResidual F;
   DaeJacobianFunction Jac;
   double RTol;

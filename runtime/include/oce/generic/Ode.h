@@ -200,7 +200,7 @@ private:
   long WindowSteps = 0, WindowFails = 0; ///< Automatic's stiffness window
   bool PendingSwitch = false;
   int N;
-  double X0, CurrentX, PrevX;
+  double CurrentX, PrevX;
   OdeFunction F;
   double RTol;
   Eigen::VectorXd ATol;
