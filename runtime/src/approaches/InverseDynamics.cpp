@@ -425,6 +425,14 @@ void InverseDynamics::throwNonFinite(double T, const Eigen::VectorXd &Y,
                      "is not finite)") +
           "; the simulation is stopped");
     }
+  // Every body's variables are finite, so what is not lies outside them (Y
+  // and DY longer than the bodies' states): still an error, never a return
+  // from this [[noreturn]] function.
+  throw NonFiniteStateError(
+      "InverseDynamics: at t = " + std::to_string(T) +
+      " s, the state vector (" + std::to_string(Y.size()) +
+      " variables) or its rate is not finite outside every body's "
+      "variables; the simulation is stopped");
 }
 
 bool InverseDynamics::setupPreconditioner(
