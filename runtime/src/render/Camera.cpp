@@ -70,7 +70,11 @@ Camera &Camera::moveAlong(const GenericPath &Path) {
 
 Camera &Camera::keepOffset(const Eigen::Vector3d &Offset) {
   PointFunction At = LookAt;
-  return setPosition([At, Offset](double T) { return At(T) + Offset; });
+  // The return type is a Vector3d, not Eigen's deduced expression type,
+  // which would refer to At(T)'s temporary after it is gone (ASan:
+  // stack-use-after-scope in Render.CameraFollowsBodiesAndPaths).
+  return setPosition(
+      [At, Offset](double T) -> Eigen::Vector3d { return At(T) + Offset; });
 }
 
 CameraView Camera::viewAt(double T) const {
