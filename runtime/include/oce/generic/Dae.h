@@ -247,7 +247,7 @@ private:
   void calculateInitialValues(double TNext);
 
   int N;
-  double T0, CurrentT;
+  double CurrentT;
   DaeResidual F;
   DaeJacobianFunction Jac;
   double RTol;
