@@ -112,6 +112,16 @@ private:
     if (!isWord(NameP) || !punct(LP, '('))
       return P; // 'constraint = 1', 'constraint(x)': C++
     Closing PC = close(LP, size());
+    const unsigned Limit = PC.Ok ? PC.At : size();
+    if (statementBreak(LP + 1, Limit) != Limit &&
+        (!PC.Ok || punct(PC.At + 1, '{'))) {
+      // 'constraint A(B x {...}': A's '(' was left open (the ')' that
+      // closes it, if any, is another construct's).
+      report(
+          DiagID::err_ct_unbalanced, begin(LP),
+          {"(", "the parameters of constraint '" + spell(NameP).str() + "'"});
+      return P;
+    }
     if (!PC.Ok)
       return P;
     unsigned RP = PC.At, LB = RP + 1;

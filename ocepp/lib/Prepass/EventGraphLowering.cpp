@@ -146,6 +146,14 @@ private:
     if (!punct(LP, '('))
       return P;
     Closing PC = close(LP, static_cast<unsigned>(Sig.size()));
+    const unsigned Limit = PC.Ok ? PC.At : size();
+    if (statementBreak(LP + 1, Limit) != Limit &&
+        (!PC.Ok || punct(PC.At + 1, '{'))) {
+      // 'eventgraph A(B x {...}': A's '(' was left open (the ')' that
+      // closes it, if any, is another construct's).
+      report(DiagID::err_eg_unbalanced, begin(LP), {"(", spell(NameP).str()});
+      return P;
+    }
     if (!PC.Ok || !punct(PC.At + 1, '{'))
       return P; // 'eventgraph make(int);': a function's declaration
     unsigned RP = PC.At, LB = RP + 1;

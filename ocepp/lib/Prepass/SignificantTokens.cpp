@@ -131,6 +131,13 @@ bool SignificantTokens::startsDeclaration(unsigned P) const {
   return false;
 }
 
+unsigned SignificantTokens::statementBreak(unsigned B, unsigned E) const {
+  for (unsigned P = B; P < E; ++P)
+    if (punct(P, '{') || punct(P, '}') || punct(P, ';'))
+      return P;
+  return E;
+}
+
 bool SignificantTokens::definesMacro(llvm::StringRef W) const {
   for (unsigned I = 0; I < Tokens.size(); ++I) {
     const Token &T = Tokens[I];
@@ -204,7 +211,9 @@ bool ConstructLowerer::reportTruncatedHead(unsigned LP, const std::string &What,
     return false;
   Closing PC = close(LP, size());
   if (!PC.Ok) {
-    if (PC.At != size())
+    // Cut off only if nothing but the parameters follows the '(': a body
+    // or a statement after it means the '(' was left open.
+    if (PC.At != size() || statementBreak(LP + 1, size()) != size())
       return false;
     report(DiagID::err_construct_truncated, static_cast<unsigned>(File.size()),
            {What, "')' to end " + Inside.str()});

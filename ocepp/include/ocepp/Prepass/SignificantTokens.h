@@ -74,6 +74,9 @@ public:
   };
   /// The bracket that closes the opener at \p P, before \p Limit.
   Closing close(unsigned P, unsigned Limit) const;
+  /// The first '{', '}' or ';' in [B, E), or E: a parameter list holds
+  /// none, so one there means the list's '(' was left open.
+  unsigned statementBreak(unsigned B, unsigned E) const;
   /// The position after \p P's bracket group if it opens one, else P + 1.
   unsigned skip(unsigned P, unsigned Limit) const;
   /// The arguments of a bracket group (Open, Close), split at its commas.
