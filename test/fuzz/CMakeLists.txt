@@ -6,15 +6,22 @@
 # Seconds each short run (ctest label "fuzz") fuzzes for.
 set(OCE_FUZZ_SECONDS 30 CACHE STRING
     "How long each fuzz target runs in the ctest fuzz tests (seconds)")
+# With a seed (the default) each short run is reproducible: that seed and a
+# fixed number of inputs, about OCE_FUZZ_SECONDS' worth on a 2-core machine
+# (the rates below, per second, measured on the sanitized build), so that
+# CI's result depends on the code only. 0: a random seed, for the time.
+set(OCE_FUZZ_SEED 1 CACHE STRING
+    "The seed of the ctest fuzz runs (0: random, run for OCE_FUZZ_SECONDS)")
 
 set(_oce_fuzz_targets
-  prepass PrepassFuzzer.cpp
-  dimension_spec DimensionSpecFuzzer.cpp
-  syntax_lowering SyntaxLoweringFuzzer.cpp
-  ocepp OceppFuzzer.cpp)
+  prepass PrepassFuzzer.cpp 1000
+  dimension_spec DimensionSpecFuzzer.cpp 13000
+  syntax_lowering SyntaxLoweringFuzzer.cpp 1300
+  ocepp OceppFuzzer.cpp 80)
 
 while(_oce_fuzz_targets)
-  list(POP_FRONT _oce_fuzz_targets name source)
+  list(POP_FRONT _oce_fuzz_targets name source rate)
+  math(EXPR runs "${OCE_FUZZ_SECONDS} * ${rate}")
   set(target fuzz_${name})
   oce_add_fuzz_target(${target} ${source})
   target_link_libraries(${target} PRIVATE ocepp_lib)
@@ -31,6 +38,7 @@ while(_oce_fuzz_targets)
                    -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/ocepp.dict
                    -DWORK=${work}
                    -DSECONDS=${OCE_FUZZ_SECONDS}
+                   -DSEED=${OCE_FUZZ_SEED} -DRUNS=${runs}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake)
   math(EXPR _timeout "${OCE_FUZZ_SECONDS} * 3 + 120")
   set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz"

@@ -1,10 +1,10 @@
 # One short fuzz run (the ctest tests of label "fuzz"): FUZZER over a fresh
-# copy of the seed corpus CORPUS in WORK, for SECONDS seconds, with
-# dictionary DICT. Fails on any crash, leak, timeout, out-of-memory or
+# copy of the seed corpus CORPUS in WORK, with dictionary DICT: RUNS inputs
+# from seed SEED (reproducible), or for SECONDS seconds when SEED is 0. Fails on any crash, leak, timeout, out-of-memory or
 # undefined behaviour, or a broken property of the target; the input that
 # did it is left in WORK (crash-*, leak-*, timeout-*, oom-*).
 
-foreach(var FUZZER CORPUS DICT WORK SECONDS)
+foreach(var FUZZER CORPUS DICT WORK SECONDS SEED RUNS)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "RunFuzzer.cmake: ${var} is not set")
   endif()
@@ -21,8 +21,13 @@ file(COPY ${seeds} DESTINATION ${WORK}/corpus)
 # Undefined behaviour stops the run even in a build whose sanitizers
 # recover (OCE_SANITIZE).
 set(ENV{UBSAN_OPTIONS} "halt_on_error=1:print_stacktrace=1")
+if(SEED EQUAL 0)
+  set(budget -max_total_time=${SECONDS})
+else()
+  set(budget -seed=${SEED} -runs=${RUNS})
+endif()
 execute_process(
-  COMMAND ${FUZZER} -max_total_time=${SECONDS} -timeout=25 -rss_limit_mb=2560
+  COMMAND ${FUZZER} ${budget} -timeout=25 -rss_limit_mb=2560
           -max_len=4096 -dict=${DICT} -print_final_stats=1
           -artifact_prefix=${WORK}/ ${WORK}/corpus
   WORKING_DIRECTORY ${WORK}

@@ -101,6 +101,20 @@ private:
     return Q;
   }
 
+  /// The first bracket in [B, E) left open: its closer missing or past a
+  /// '{', '}' or ';' (a clause's expression holds none); E if none is.
+  unsigned openBracket(unsigned B, unsigned E) const {
+    for (unsigned P = B; P < E; ++P) {
+      if (!isOpener(P))
+        continue;
+      Closing C = close(P, E);
+      if (!C.Ok || statementBreak(P + 1, C.At) != C.At)
+        return P;
+      P = C.At;
+    }
+    return E;
+  }
+
   //===--- constraint Name(params) { deviation: ...; tau: ...; } --------===//
 
   unsigned lowerDeclaration(unsigned P) {
@@ -173,6 +187,15 @@ private:
         Slot = Q;
       }
       unsigned Semi = semicolon(Q + 2, RB);
+      if (unsigned Open = openBracket(Q + 2, Semi); Open != Semi) {
+        // 'deviation: norm(a ...; tau: ...': a bracket left open, whose
+        // closer is past the clause's end.
+        report(DiagID::err_ct_unbalanced, begin(Open),
+               {spell(Open).str(),
+                "the '" + Word + ":' expression of constraint '" + Name + "'"});
+        Q = RB;
+        continue;
+      }
       if (Semi == RB)
         report(DiagID::err_ct_missing_semi, end(RB - 1), {Word});
       else if (Semi == Q + 2)
@@ -327,6 +350,14 @@ private:
     if (!punct(LP, '('))
       return P;
     Closing PC = close(LP, size());
+    const unsigned Limit = PC.Ok ? PC.At : size();
+    if (statementBreak(LP + 1, Limit) != Limit &&
+        (!PC.Ok || punct(PC.At + 1, '{'))) {
+      // 'constraints (s { ... }': the system's '(' was left open.
+      report(DiagID::err_ct_unbalanced, begin(LP),
+             {"(", "the system of a constraints block"});
+      return P;
+    }
     if (!PC.Ok || !punct(PC.At + 1, '{'))
       return P; // 'constraints(x);': a call
     unsigned RP = PC.At, LB = RP + 1;
