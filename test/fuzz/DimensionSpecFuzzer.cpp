@@ -80,19 +80,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
     return 0;
   std::string Text = "struct S { dimension:" + Spec.str() + "; };\n";
   SourceFile File("spec.oce", Text);
-  std::string Messages;
-  llvm::raw_string_ostream OS(Messages);
-  DiagnosticSink Diags(OS);
   std::string Encoding;
   llvm::raw_string_ostream EncodingOS(Encoding);
   DiagnosticSink EncodingDiags(EncodingOS);
   if (!validateUtf8(File, EncodingDiags))
     return 0; // stage 1 reports the encoding instead
-  PrepassResult R = runPrepass(File, Diags, createDefaultLowerings());
+  PrepassRun Run(File, createDefaultLowerings());
+  const PrepassResult &R = Run.Result;
   OCE_FUZZ_CHECK(R.Success == P.Value.has_value(),
                  "the pre-pass and parseDimension disagree about '" +
-                     Spec.str() + "': " + OS.str());
-  checkLocations(File, Diags);
+                     Spec.str() + "': " + Run.messages());
+  checkLocations(File, Run.Diags);
   if (R.Success) {
     checkLowered(File, R.Lowered);
     OCE_FUZZ_CHECK(llvm::StringRef(R.Lowered.Text).contains(aliasOf(*P.Value)),

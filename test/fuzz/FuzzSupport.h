@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 namespace ocepp::fuzz {
@@ -60,6 +61,30 @@ inline void checkLocations(const SourceFile &File,
                        std::to_string(Length) + " bytes: " + D.Message);
     OCE_FUZZ_CHECK(!D.Message.empty(), "a diagnostic without a message");
   }
+}
+
+/// One run of the pre-pass over a file, its diagnostics kept as text.
+struct PrepassRun {
+  std::string Messages;
+  llvm::raw_string_ostream OS{Messages};
+  DiagnosticSink Diags{OS};
+  PrepassResult Result;
+
+  PrepassRun(const SourceFile &File,
+             llvm::ArrayRef<std::unique_ptr<Lowering>> Lowerings)
+      : Result(runPrepass(File, Diags, Lowerings)) {}
+  PrepassRun(const PrepassRun &) = delete;
+  PrepassRun &operator=(const PrepassRun &) = delete;
+
+  const std::string &messages() { return OS.str(); }
+};
+
+/// What every run of the pre-pass holds: it succeeded exactly when it
+/// reported no error, and each diagnostic names a place in \p File.
+inline void checkRun(const SourceFile &File, PrepassRun &Run) {
+  OCE_FUZZ_CHECK(Run.Result.Success == !Run.Diags.hasErrors(),
+                 "success and errors disagree: " + Run.messages());
+  checkLocations(File, Run.Diags);
 }
 
 inline unsigned newlines(llvm::StringRef Text) {

@@ -30,14 +30,9 @@ bool mentionsExtensions(llvm::StringRef Text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   SourceFile File = sourceOf(Data, Size);
-  std::string Messages;
-  llvm::raw_string_ostream OS(Messages);
-  DiagnosticSink Diags(OS);
-  PrepassResult R = runPrepass(File, Diags, createDefaultLowerings());
-
-  OCE_FUZZ_CHECK(R.Success == !Diags.hasErrors(),
-                 "success and errors disagree: " + OS.str());
-  checkLocations(File, Diags);
+  PrepassRun First(File, createDefaultLowerings());
+  const PrepassResult &R = First.Result;
+  checkRun(File, First);
   checkTokens(File, R.Tokens);
   if (!R.Success)
     return 0;
@@ -46,11 +41,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
     OCE_FUZZ_CHECK(R.Lowered.Text == File.text(),
                    "plain C++ was changed by the pre-pass");
 
-  std::string Again;
-  llvm::raw_string_ostream OS2(Again);
-  DiagnosticSink Diags2(OS2);
-  PrepassResult R2 = runPrepass(File, Diags2, createDefaultLowerings());
-  OCE_FUZZ_CHECK(R2.Lowered.Text == R.Lowered.Text && OS2.str() == OS.str(),
+  PrepassRun Second(File, createDefaultLowerings());
+  OCE_FUZZ_CHECK(Second.Result.Lowered.Text == R.Lowered.Text &&
+                     Second.messages() == First.messages(),
                  "two runs of the pre-pass differ");
   return 0;
 }

@@ -65,14 +65,9 @@ void checkGraph(const SourceFile &File, const EventGraphDecl &G) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
   SourceFile File = sourceOf(Data, Size);
-  std::string Messages;
-  llvm::raw_string_ostream OS(Messages);
-  DiagnosticSink Diags(OS);
-  PrepassResult R = runPrepass(File, Diags, syntaxLowerings());
-
-  OCE_FUZZ_CHECK(R.Success == !Diags.hasErrors(),
-                 "success and errors disagree: " + OS.str());
-  checkLocations(File, Diags);
+  PrepassRun First(File, syntaxLowerings());
+  const PrepassResult &R = First.Result;
+  checkRun(File, First);
   if (!R.Success)
     return 0;
   checkLowered(File, R.Lowered);
@@ -83,16 +78,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *Data, size_t Size) {
     checkGraph(File, G);
 
   SourceFile Lowered("lowered.oce", R.Lowered.Text);
-  std::string Again;
-  llvm::raw_string_ostream OS2(Again);
-  DiagnosticSink Diags2(OS2);
-  PrepassResult R2 = runPrepass(Lowered, Diags2, syntaxLowerings());
+  PrepassRun Second(Lowered, syntaxLowerings());
+  const PrepassResult &R2 = Second.Result;
   OCE_FUZZ_CHECK(
       balanceOf(Lowered, R2.Tokens) == balanceOf(File, R.Tokens),
       "the lowering changed the balance of braces or parentheses:\n" +
           R.Lowered.Text);
   OCE_FUZZ_CHECK(R2.Success && R2.Lowered.Text == R.Lowered.Text,
-                 "lowering the lowered text again changed it: " + OS2.str() +
-                     "\n" + R.Lowered.Text);
+                 "lowering the lowered text again changed it: " +
+                     Second.messages() + "\n" + R.Lowered.Text);
   return 0;
 }
