@@ -126,9 +126,7 @@ private:
     if (!isWord(NameP) || !punct(LP, '('))
       return P; // 'constraint = 1', 'constraint(x)': C++
     Closing PC = close(LP, size());
-    const unsigned Limit = PC.Ok ? PC.At : size();
-    if (statementBreak(LP + 1, Limit) != Limit &&
-        (!PC.Ok || punct(PC.At + 1, '{'))) {
+    if (leftOpen(LP, PC)) {
       // 'constraint A(B x {...}': A's '(' was left open (the ')' that
       // closes it, if any, is another construct's).
       report(
@@ -350,9 +348,7 @@ private:
     if (!punct(LP, '('))
       return P;
     Closing PC = close(LP, size());
-    const unsigned Limit = PC.Ok ? PC.At : size();
-    if (statementBreak(LP + 1, Limit) != Limit &&
-        (!PC.Ok || punct(PC.At + 1, '{'))) {
+    if (leftOpen(LP, PC)) {
       // 'constraints (s { ... }': the system's '(' was left open.
       report(DiagID::err_ct_unbalanced, begin(LP),
              {"(", "the system of a constraints block"});

@@ -146,9 +146,7 @@ private:
     if (!punct(LP, '('))
       return P;
     Closing PC = close(LP, static_cast<unsigned>(Sig.size()));
-    const unsigned Limit = PC.Ok ? PC.At : size();
-    if (statementBreak(LP + 1, Limit) != Limit &&
-        (!PC.Ok || punct(PC.At + 1, '{'))) {
+    if (leftOpen(LP, PC)) {
       // 'eventgraph A(B x {...}': A's '(' was left open (the ')' that
       // closes it, if any, is another construct's).
       report(DiagID::err_eg_unbalanced, begin(LP), {"(", spell(NameP).str()});

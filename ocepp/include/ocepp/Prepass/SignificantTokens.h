@@ -77,6 +77,15 @@ public:
   /// The first '{', '}' or ';' in [B, E), or E: a parameter list holds
   /// none, so one there means the list's '(' was left open.
   unsigned statementBreak(unsigned B, unsigned E) const;
+  /// The '(' at \p LP, closed by \p PC (close(LP, size())), was left open
+  /// where a construct's head needs it closed: a '{', '}' or ';' comes
+  /// before its closer (or the end), and a body follows the closer or
+  /// there is none. Then the closer, if any, is another construct's.
+  bool leftOpen(unsigned LP, const Closing &PC) const {
+    const unsigned Limit = PC.Ok ? PC.At : size();
+    return statementBreak(LP + 1, Limit) != Limit &&
+           (!PC.Ok || punct(PC.At + 1, '{'));
+  }
   /// The position after \p P's bracket group if it opens one, else P + 1.
   unsigned skip(unsigned P, unsigned Limit) const;
   /// The arguments of a bracket group (Open, Close), split at its commas.
