@@ -177,6 +177,15 @@ private:
       return static_cast<unsigned>(Sig.size()) - 1;
     }
     unsigned RB = BC.At;
+    // A graph or a constraint declared in a guard, an instant body or a
+    // behavior's expression would reach Clang as it is (or as a local
+    // class, which cannot hold a constraint's member template).
+    std::string Nested;
+    unsigned NestedP = constructHead(LB + 1, RB, Nested);
+    if (NestedP != RB) {
+      report(DiagID::err_eg_nested_construct, begin(NestedP), {Nested, G.Name});
+      return RB;
+    }
     // Directives between items would hide items from the checks; inside an
     // item's brackets (an instant body) they are the user's C++.
     int Depth = 0; // after token Q, inside the body

@@ -131,6 +131,23 @@ bool SignificantTokens::startsDeclaration(unsigned P) const {
   return false;
 }
 
+unsigned SignificantTokens::constructHead(unsigned B, unsigned E,
+                                          std::string &What) const {
+  for (unsigned P = B; P + 3 < E; ++P) {
+    const bool Graph = word(P, "eventgraph");
+    if ((!Graph && !word(P, "constraint")) || !startsDeclaration(P) ||
+        !isWord(P + 1) || !punct(P + 2, '('))
+      continue;
+    Closing C = close(P + 2, E);
+    if (!C.Ok || !punct(C.At + 1, '{') ||
+        declaresWord(Graph ? "eventgraph" : "constraint"))
+      continue;
+    What = (Graph ? "eventgraph '" : "constraint '") + spell(P + 1).str() + "'";
+    return P;
+  }
+  return E;
+}
+
 unsigned SignificantTokens::statementBreak(unsigned B, unsigned E) const {
   for (unsigned P = B; P < E; ++P)
     if (punct(P, '{') || punct(P, '}') || punct(P, ';'))

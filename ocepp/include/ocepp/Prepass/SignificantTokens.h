@@ -98,6 +98,11 @@ public:
   /// Nothing before \p P in its scope, or a ';', '{', '}' or an access
   /// specifier's ':'.
   bool startsDeclaration(unsigned P) const;
+  /// The first head of an eventgraph or a constraint declaration in
+  /// [B, E) ('eventgraph N(...) {' or 'constraint N(...) {' where a
+  /// declaration starts, in a file that leaves the word to OCE), or E.
+  /// \p What names the construct.
+  unsigned constructHead(unsigned B, unsigned E, std::string &What) const;
   /// A file that declares \p W (a type, an alias, a macro, a namespace)
   /// uses the word as C++: the construct it would start is off in it.
   bool declaresWord(llvm::StringRef W) const;
