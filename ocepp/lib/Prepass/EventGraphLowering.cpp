@@ -47,6 +47,13 @@ constexpr const char *TimeDeclarations =
     "[[maybe_unused]] const double t = oce_clock.Global; [[maybe_unused]] "
     "const double local_t = oce_clock.Local; ";
 
+/// A graph of more items than this is lowered in chunks of ChunkItems
+/// items, each chunk a member function of its own, and its units are
+/// members: g++'s time on one function of N statements with N lambdas
+/// grows faster than N (docs/performance.md, "Through ocepp").
+constexpr unsigned ChunkedAbove = 256;
+constexpr unsigned ChunkItems = 100;
+
 /// The words of the construct, which cannot name a behavior.
 bool isEventGraphWord(llvm::StringRef W) {
   return W == "behavior" || W == "start" || W == "stop" || W == "when" ||
@@ -210,15 +217,15 @@ private:
     // class Name : public ::oce::EventGraph { <parameters as members>;
     //   public: Name(...) : ... { oce_build(); }
     //   private: void oce_build() { <units and transitions> } };
+    // A big graph's oce_build() calls oce_build_1(), ... in order, each
+    // with ChunkItems items, and its units are members (pointers) set by
+    // them, so that no function is big.
     replace(begin(P), end(LP) - begin(P),
             "class " + G.Name + " : public ::oce::EventGraph { ");
     for (unsigned C : Commas)
       replace(begin(C), 1, ";");
-    std::string Head = Params.empty() ? "" : "; ";
-    Head += "public: " + constructors(G.Name, Params) +
-            "private: void oce_build() {";
-    replace(begin(RP), end(LB) - begin(RP), Head);
-    replace(begin(RB), 1, "} };");
+    Chunked = countItems(LB, RB) > ChunkedAbove;
+    unsigned Chunks = 1, InChunk = 0;
 
     std::vector<PendingTransition> Pending;
     unsigned Q = LB + 1;
@@ -226,6 +233,11 @@ private:
       if (punct(Q, ';')) {
         ++Q;
         continue;
+      }
+      if (Chunked && InChunk++ == ChunkItems) {
+        InChunk = 1;
+        insert(begin(Q),
+               "} void oce_build_" + std::to_string(++Chunks) + "() { ");
       }
       if (word(Q, "behavior"))
         Q = readBehavior(G, Q, RB);
@@ -239,6 +251,23 @@ private:
         Q = skipItem(Q, RB);
       }
     }
+    std::string Head = Params.empty() ? "" : "; ";
+    Head += "public: " + constructors(G.Name, Params) +
+            "private: void oce_build() {";
+    std::string Tail = "} };";
+    if (Chunked) {
+      Head += " ";
+      for (unsigned I = 1; I <= Chunks; ++I)
+        Head += "oce_build_" + std::to_string(I) + "(); ";
+      Head += "} void oce_build_1() {";
+      Tail = "} ";
+      for (const EventGraphUnit &U : G.Units)
+        Tail += "::oce::EventUnit *oce_unit_" + U.Name + " = nullptr; ";
+      Tail += "};";
+    }
+    replace(begin(RP), end(LB) - begin(RP), Head);
+    replace(begin(RB), 1, Tail);
+    Chunked = false;
     resolve(G, Pending);
     if (EditFailed && Diags.errorCount() == ErrorsBefore)
       report(DiagID::err_eg_internal, G.Offset, {G.Name});
@@ -247,6 +276,25 @@ private:
       checkEventGraph(File, G, Diags);
     Graphs.push_back(std::move(G));
     return RB;
+  }
+
+  /// The items of the body (LB, RB): its ';' outside brackets.
+  unsigned countItems(unsigned LB, unsigned RB) const {
+    unsigned N = 0;
+    for (unsigned Q = LB + 1; Q < RB;)
+      if (punct(Q, ';')) {
+        ++N;
+        ++Q;
+      } else {
+        Q = skip(Q, RB);
+      }
+    return N;
+  }
+
+  /// A unit's name in the lowered text: a local reference, or in a
+  /// chunked graph a member pointer.
+  std::string unitRef(const std::string &Name) const {
+    return (Chunked ? "*oce_unit_" : "oce_unit_") + Name;
   }
 
   /// The parameters become members: their names are needed, and the
@@ -494,7 +542,8 @@ private:
 
     std::string Unit = "oce_unit_" + Name, Quoted = "\"" + Name + "\"";
     std::string Add =
-        "::oce::EventUnit &" + Unit + " = ::oce::EventGraph::addUnit(" + Quoted;
+        Chunked ? Unit + " = &" : "::oce::EventUnit &" + Unit + " = ";
+    Add += "::oce::EventGraph::addUnit(" + Quoted;
     unsigned From = begin(Q), Tail = begin(CloseP),
              TailLength = end(Semi) - begin(CloseP);
     switch (*Kind) {
@@ -591,7 +640,7 @@ private:
     if (!punct(Semi, ';'))
       return missingSemi(To, End, "the start");
     replace(begin(Q), end(Semi) - begin(Q),
-            "::oce::EventGraph::start(oce_unit_" + P.ToName + ");");
+            "::oce::EventGraph::start(" + unitRef(P.ToName) + ");");
     Pending.push_back(std::move(P));
     return Semi + 1;
   }
@@ -681,9 +730,9 @@ private:
       P.T.Discrete = FromInstant || !Guard->HasComparison;
     }
 
-    std::string FromUnit = "oce_unit_" + P.FromName;
-    std::string ToUnit = P.ToName == "stop" ? "::oce::EventGraph::stop()"
-                                            : "oce_unit_" + P.ToName;
+    std::string FromUnit = unitRef(P.FromName);
+    std::string ToUnit =
+        P.ToName == "stop" ? "::oce::EventGraph::stop()" : unitRef(P.ToName);
     unsigned From = begin(Q);
     switch (P.T.K) {
     case EventGraphTransition::Always:
@@ -1056,6 +1105,7 @@ private:
 
   std::vector<EventGraphDecl> &Graphs;
   std::vector<GuardComparison> &Comparisons;
+  bool Chunked = false; ///< the graph being lowered is lowered in chunks
 };
 
 } // namespace
