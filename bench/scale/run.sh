@@ -5,7 +5,10 @@
 #
 # Usage: bench/scale/run.sh BUILD_DIR [ocepp]
 #   BUILD_DIR    the build folder (oce_scale_bench and ocepp in it)
-#   ocepp        also time ocepp and g++ on generated eventgraphs
+#   ocepp        also time ocepp, g++ -O0 -c and g++ -O2 -c on the lowered
+#                rings of 1,000, 2,000, 4,000 and 10,000 units (another
+#                list in OCE_RING_SIZES; the 10,000-unit -O2 compile takes
+#                some minutes of CPU)
 set -eu
 build=$1
 bench=$build/bench/oce_scale_bench
@@ -25,12 +28,17 @@ if [ "${2:-}" = ocepp ]; then
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
   inc="-I$src/test/unit/scale -I$src/runtime/include -I$build/runtime/include -I/usr/include/eigen3"
-  for n in 1000 10000; do
+  # A graph of more than 256 items is lowered in chunks (docs/eventgraphs.md,
+  # "Big graphs"); the ring of N units has 2 N + 2.
+  for n in ${OCE_RING_SIZES:-1000 2000 4000 10000}; do
     python3 "$src/test/unit/scale/generate_ring.py" $n 1 "$tmp/ring$n.oce"
     echo "load $(load)"
-    /usr/bin/time -f "ocepp ring of $n units: %e s wall, %U s user, peak %M KB" \
+    /usr/bin/time -f "ocepp ring of $n units: %e s wall, %U s user, %S s sys, peak %M KB" \
       "$build/ocepp/ocepp" "$tmp/ring$n.oce" -o "$tmp/ring$n.cpp" -std=c++17 $inc
-    /usr/bin/time -f "g++ -O2 -c ring of $n units: %e s wall, %U s user, peak %M KB" \
-      g++ -std=c++17 -O2 -c $inc "$tmp/ring$n.cpp" -o "$tmp/ring$n.o"
+    for opt in -O0 -O2; do
+      echo "load $(load)"
+      /usr/bin/time -f "g++ $opt -c ring of $n units: %e s wall, %U s user, %S s sys, peak %M KB" \
+        g++ -std=c++17 $opt -c $inc "$tmp/ring$n.cpp" -o "$tmp/ring$n.o"
+    done
   done
 fi

@@ -97,21 +97,24 @@ target_link_libraries(oce_scale_tests PRIVATE OCE::runtime GTest::gtest_main)
 gtest_discover_tests(oce_scale_tests TEST_PREFIX "scale.")
 
 # The same ring in the eventgraph syntax, written at build time by
-# generate_ring.py, through ocepp, built and run. At 1,000 units: g++'s time
-# on the lowered C++ grows faster than its size (9 s at 1,000 units, 20 s at
-# 2,000, minutes at 10,000; docs/performance.md). The 10,000-unit file goes
-# through ocepp in test/lit/eventgraph/scale.test.
+# generate_ring.py, through ocepp, built and run. ocepp lowers a graph this
+# big in chunks of 100 items, one member function each, so g++'s time on it
+# is linear (docs/eventgraphs.md, "Big graphs"). At -O0 it is still 8 ms of
+# CPU a unit (two lambdas a unit pair): 4,000 units here (the target, ocepp
+# included, 62 s of CPU), as 10,000 would add about a minute more to CI's
+# build. docs/performance.md has the figures and how to measure them
+# (bench/scale/run.sh BUILD ocepp); the 10,000-unit file goes through ocepp
+# in test/lit/eventgraph/scale.test.
 set(_ring_oce ${CMAKE_CURRENT_BINARY_DIR}/scale/EventGraphRing.oce)
 add_custom_command(OUTPUT ${_ring_oce}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/scale
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scale/generate_ring.py
-          1000 2 ${_ring_oce}
+          4000 2 ${_ring_oce}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scale/generate_ring.py
-  COMMENT "generate_ring.py: a 1,000-unit eventgraph"
+  COMMENT "generate_ring.py: a 4,000-unit eventgraph"
   VERBATIM)
 oce_add_executable(oce_scale_ocepp_tests ${_ring_oce})
-# A test needs no optimisation, and g++ -O2 on one function of thousands of
-# statements takes several times longer.
+# A test needs no optimisation, and g++ -O2 takes several times as long.
 target_compile_options(oce_scale_ocepp_tests PRIVATE -O0)
 target_include_directories(oce_scale_ocepp_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/scale)
