@@ -28,6 +28,7 @@ add_executable(oce_runtime_tests
   runtime/AutoDiffTest.cpp
   runtime/AnnealingTest.cpp
   runtime/ConditionTest.cpp
+  runtime/EventArmingTest.cpp
   runtime/EventGraphTest.cpp
   runtime/GeneralizedFrameTest.cpp
   runtime/InverseDynamicsTest.cpp

@@ -154,6 +154,11 @@ void EventGraph::connectEvents(EventUnit &From,
 
 void EventGraph::validate() const {
   const std::string G = "event graph '" + name() + "': ";
+  if (!(Options.MaxStep > 0))
+    throw EventError(G +
+                     "options().MaxStep must be positive (infinity for "
+                     "no bound), not " +
+                     timeText(Options.MaxStep));
   if (!Start)
     throw EventError(G + "no start unit");
   auto Index = [&](const EventUnit *U) {
@@ -252,7 +257,8 @@ void EventGraph::validate() const {
 struct EventGraph::Engine {
   EventGraph &G;
   Node *Cur = nullptr;
-  double EnteredAt = 0.0;
+  /// Samples before this time do not arm a condition (rearmTime()).
+  double ArmFrom = 0.0;
 
   struct Arm {
     bool Armed = false;
@@ -361,17 +367,15 @@ struct EventGraph::Engine {
     }
   }
 
-  /// Samples up to this time do not arm a condition. The unit was entered
+  /// Samples before this time do not arm a condition. The unit was entered
   /// in the state just before an event, the pre-event end of a bracket
   /// located to TimeTolerance: up to that far before the crossing, the
   /// condition is still strictly on its pre-event side, and arming there
   /// would fire the same crossing again an instant later (seen on a ring of
-  /// 10,000 units, t ~ 1e4: test/unit/scale).
-  double rearmTime() const {
-    const double Window = std::max(8 * std::numeric_limits<double>::epsilon(),
-                                   2 * G.Options.TimeTolerance);
-    return EnteredAt + Window * std::max(1.0, std::fabs(EnteredAt));
-  }
+  /// 10,000 units, t ~ 1e4: test/unit/scale). A step that starts before it
+  /// and already ends past the crossing looks at the state of this time
+  /// itself (step()): a crossing there is an event.
+  double rearmTime() const { return ArmFrom; }
 
   void record(EventRecord R) {
     G.Log.push_back(R);
@@ -385,7 +389,6 @@ struct EventGraph::Engine {
     std::vector<std::string> Chain;
     for (;;) {
       Cur = N;
-      EnteredAt = T;
       G.Now = T;
       if (N->Unit == G.StopUnit.get()) {
         G.Stopped = true;
@@ -434,7 +437,12 @@ struct EventGraph::Engine {
     }
   }
 
+  /// Every condition of the current unit starts unarmed at \p T (the unit
+  /// was entered, or continues from a state changed from outside).
   void rearm(double T) {
+    const double Window = std::max(8 * std::numeric_limits<double>::epsilon(),
+                                   2 * G.Options.TimeTolerance);
+    ArmFrom = T + Window * std::max(1.0, std::fabs(T));
     Arms.assign(Cur->Out.size(), Arm());
     for (std::size_t I = 0; I < Cur->Out.size(); ++I) {
       const Edge &E = Cur->Out[I];
@@ -504,8 +512,18 @@ struct EventGraph::Engine {
     Behavior &B = behavior();
     const double Ta = G.Now;
     double Tb = Ta;
+    // MaxStep bounds the step, and with it the time between samples.
+    double Until = TMax;
+    if (TMax - Ta > G.Options.MaxStep) {
+      Until = Ta + G.Options.MaxStep;
+      if (!(Until > Ta))
+        throw EventError(
+            "event graph '" + G.name() + "', unit '" + Cur->Unit->name() +
+            "': options().MaxStep = " + timeText(G.Options.MaxStep) +
+            " is too small to advance from t = " + timeText(Ta));
+    }
     try {
-      Tb = B.step(TMax);
+      Tb = B.step(Until);
     } catch (const OdeError &E) {
       // The integrator knows only the behavior's local time: say where in
       // the simulation, in which graph and unit, it failed.
@@ -573,8 +591,24 @@ struct EventGraph::Engine {
               }
             }
           }
+        } else if (!A.Armed && TPrev < ArmAfter && T > ArmAfter &&
+                   strictlyBefore(D, HPrev, A.Sign) &&
+                   !strictlyBefore(D, H, A.Sign)) {
+          // Strictly before the event when the unit started, past it at the
+          // first sample that may arm: a crossing early in the unit's first
+          // step (the step can be far longer than the time to the crossing)
+          // or the crossing the unit was entered just before (the location's
+          // tolerance). Which one the state at the arming time tells.
+          ++G.Stats.StateEvaluations;
+          B.setState(ArmAfter);
+          double HA = value(E, ArmAfter);
+          if (strictlyBefore(D, HA, A.Sign)) {
+            A.Armed = true;
+            Found[I] = Bracket{ArmAfter, T, HA, H};
+          }
+          B.setState(T);
         }
-        if (!A.Armed && T > ArmAfter && strictlyBefore(D, H, A.Sign))
+        if (!A.Armed && T >= ArmAfter && strictlyBefore(D, H, A.Sign))
           A.Armed = true;
         if (H != 0)
           A.Sign = H > 0 ? 1 : -1;

@@ -27,8 +27,10 @@
 //   transition taken is the first in priority: outer graph levels first,
 //   then declaration order.
 // - After an event a condition re-arms only once it has been seen strictly
-//   on its pre-event side at a later time: no double firing, and h = 0 when
-//   a unit starts is not an event.
+//   on its pre-event side at a later time: no double firing, and h = 0 (or
+//   h already past zero) when a unit starts is not an event. A condition
+//   strictly before its event at the start that is past it at the end of
+//   the unit's first step fires at its crossing.
 // - An accumulation of events (Zeno) or chattering is detected; the graph
 //   moves to the unit declared for it, or throws EventError naming the
 //   units and the time. Chains of zero-time units are bounded.
@@ -45,6 +47,7 @@
 
 #include <deque>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -96,6 +99,12 @@ struct EventStatistics {
 struct EventOptions {
   /// Condition samples inside each step, besides its end.
   int SamplesPerStep = 3;
+  /// The longest step a behavior may take (infinity: as long as it likes):
+  /// conditions are then sampled at least every MaxStep / (SamplesPerStep +
+  /// 1), so that a condition true only for a window at least that long is
+  /// seen, however smooth the behavior's own motion (an integrator takes
+  /// long steps where the state changes slowly).
+  double MaxStep = std::numeric_limits<double>::infinity();
   /// Events are located to this relative time tolerance (and 4 ulp).
   double TimeTolerance = 1e-14;
   /// Events closer than this (relative to |t|, at least 1e-12 s) count as
