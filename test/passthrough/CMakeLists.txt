@@ -132,5 +132,15 @@ _pt_add_comparison(sample9_unittest.terse_output sample9_unittest
 _pt_add_comparison(sample10_unittest.check_for_leaks sample10_unittest
                    ARGS --check_for_leaks EXPECT_RESULT 1)
 
+# sample10 leaks a Water on purpose (its LeaksWater test shows off its own
+# leak checker), so LeakSanitizer stops both builds alike; leave the leak to
+# the sample's checker there (docs/sanitizers.md).
+if(OCE_SANITIZE)
+  set_tests_properties(passthrough.sample10_unittest
+    passthrough.sample10_unittest.shuffled
+    passthrough.sample10_unittest.check_for_leaks PROPERTIES
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
+
 get_property(_pt_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_pt_tests} PROPERTIES LABELS "passthrough")
