@@ -468,6 +468,17 @@ struct EventGraph::Engine {
     double Lo, Hi, HLo, HHi;
   };
 
+  /// Edge \p E's condition in the state at \p X, between the samples; the
+  /// behavior is put back in the state of the sample at \p T.
+  double valueAside(const Edge &E, double X, double T) {
+    Behavior &Beh = behavior();
+    ++G.Stats.StateEvaluations;
+    Beh.setState(X);
+    const double H = value(E, X);
+    Beh.setState(T);
+    return H;
+  }
+
   /// Narrows a bracket of edge \p E to the event time (the pre-event end).
   double locate(const Edge &E, const Bracket &B, double Sign) {
     Behavior &Beh = behavior();
@@ -579,15 +590,12 @@ struct EventGraph::Engine {
               double HV =
                   H0 + D01 * (TV - T0) + Curv * (TV - T0) * (TV - TPrev);
               if (!strictlyBefore(D, HV, A.Sign)) {
-                ++G.Stats.StateEvaluations;
-                B.setState(TV);
-                double HA = value(E, TV);
+                double HA = valueAside(E, TV, T);
                 if (!strictlyBefore(D, HA, A.Sign)) {
                   double TL = TV < TPrev ? T0 : TPrev;
                   double HL = TV < TPrev ? H0 : HPrev;
                   Found[I] = Bracket{TL, TV, HL, HA};
                 }
-                B.setState(T);
               }
             }
           }
@@ -599,14 +607,11 @@ struct EventGraph::Engine {
           // step (the step can be far longer than the time to the crossing)
           // or the crossing the unit was entered just before (the location's
           // tolerance). Which one the state at the arming time tells.
-          ++G.Stats.StateEvaluations;
-          B.setState(ArmAfter);
-          double HA = value(E, ArmAfter);
+          double HA = valueAside(E, ArmAfter, T);
           if (strictlyBefore(D, HA, A.Sign)) {
             A.Armed = true;
             Found[I] = Bracket{ArmAfter, T, HA, H};
           }
-          B.setState(T);
         }
         if (!A.Armed && T >= ArmAfter && strictlyBefore(D, H, A.Sign))
           A.Armed = true;
