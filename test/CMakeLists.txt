@@ -18,7 +18,10 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py.tmp)
 add_test(NAME lit.ocepp
          COMMAND ${Python3_EXECUTABLE} ${OCE_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR}/lit)
-set_tests_properties(lit.ocepp PROPERTIES LABELS "lit")
+# The longest test by far (sanitized, 7 minutes of the suite's 13): ctest
+# starts it first, so that on a fresh tree, with no timings recorded yet, the
+# other tests run beside it rather than after it.
+set_tests_properties(lit.ocepp PROPERTIES LABELS "lit" COST 10000)
 
 add_subdirectory(pictures)
 add_subdirectory(passthrough)
@@ -31,10 +34,13 @@ endif()
 
 # docs/failures.md lists every failure message: ocepp's diagnostic ids and the
 # runtime's exception classes and message origins, extracted from the sources.
+# Label "unsanitized": the test runs nothing this tree compiles, so the
+# sanitized run leaves it out (docs/sanitizers.md).
 add_test(NAME docs.failures
          COMMAND ${Python3_EXECUTABLE}
                  ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_failures.py
                  ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.failures PROPERTIES LABELS "docs;unsanitized")
 
 # Style: every C++ source is clang-format clean (.clang-format at the root).
 find_program(OCE_CLANG_FORMAT NAMES clang-format clang-format-16 clang-format-14)
@@ -43,6 +49,7 @@ if(OCE_CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${OCE_CLANG_FORMAT}
                    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -P ${PROJECT_SOURCE_DIR}/cmake/CheckFormat.cmake)
+  set_tests_properties(style.clang-format PROPERTIES LABELS "style;unsanitized")
 else()
   message(WARNING "clang-format not found: the style test is not run")
 endif()

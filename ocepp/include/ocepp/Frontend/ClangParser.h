@@ -25,6 +25,21 @@ class DiagnosticSink;
 class SourceFile;
 struct PrepassResult;
 
+/// Whether this ocepp is built with AddressSanitizer (OCE_SANITIZE).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define OCEPP_HAS_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) && !defined(OCEPP_HAS_ASAN)
+#define OCEPP_HAS_ASAN 1
+#endif
+#ifdef OCEPP_HAS_ASAN
+inline constexpr bool BuiltWithAddressSanitizer = true;
+#else
+inline constexpr bool BuiltWithAddressSanitizer = false;
+#endif
+
 struct ParseOptions {
   std::string Standard = "c++17";    ///< for -std=
   std::vector<std::string> Includes; ///< -I directories
@@ -39,8 +54,12 @@ struct ParseOptions {
   llvm::IntrusiveRefCntPtr<llvm::vfs::FileSystem> FileSystem;
   /// Free the AST when done. ocepp parses once and exits, so it lets Clang
   /// skip that, as the clang binary does; a program that parses again and
-  /// again in one process (the end-to-end fuzz target) must free.
-  bool FreeMemory = false;
+  /// again in one process (the end-to-end fuzz target) must free. Built with
+  /// ASan, ocepp frees too: LeakSanitizer then sees everything ocepp
+  /// allocated freed (nothing hides behind the AST Clang left alive) and
+  /// need not scan the AST's half gigabyte of live heap at exit (3 to 5 s
+  /// of a 10 s run on a sample).
+  bool FreeMemory = BuiltWithAddressSanitizer;
 };
 
 /// The arguments ocepp gives Clang's driver for \p MainFile.
