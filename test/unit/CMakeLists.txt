@@ -59,6 +59,7 @@ gtest_discover_tests(oce_nomalloc_tests TEST_PREFIX "runtime.")
 # Unit tests of ocepp's stages: built with LLVM's flags, like ocepp.
 add_executable(ocepp_unit_tests
   ocepp/ScannerTest.cpp
+  ocepp/SignificantTokensTest.cpp
   ocepp/SourceMapTest.cpp
   ocepp/EmitterTest.cpp
   ocepp/OptionsTest.cpp

@@ -36,6 +36,7 @@ SignificantTokens::SignificantTokens(const SourceFile &File,
   for (unsigned I = 0; I < Tokens.size(); ++I)
     if (!isTrivia(Tokens[I]))
       Sig.push_back(I);
+  Matched.assign(Sig.size(), NoMatch);
 }
 
 bool SignificantTokens::isAssign(unsigned P) const {
@@ -60,13 +61,18 @@ unsigned SignificantTokens::begin(unsigned P) const {
 
 SignificantTokens::Closing SignificantTokens::close(unsigned P,
                                                     unsigned Limit) const {
+  if (P < Matched.size() && Matched[P] < Limit)
+    return {Matched[P], P, true};
   std::vector<unsigned> Stack{P};
   for (unsigned Q = P + 1; Q < Limit; ++Q) {
     if (tok(Q).Kind != TokenKind::Punctuator)
       continue;
     char C = Text[tok(Q).Begin];
     if (C == '(' || C == '[' || C == '{') {
-      Stack.push_back(Q);
+      if (Matched[Q] < Limit)
+        Q = Matched[Q]; // balanced up to its closer: as if pushed and popped
+      else
+        Stack.push_back(Q);
       continue;
     }
     if (C != ')' && C != ']' && C != '}')
@@ -74,6 +80,7 @@ SignificantTokens::Closing SignificantTokens::close(unsigned P,
     char Want = C == ')' ? '(' : C == ']' ? '[' : '{';
     if (Text[tok(Stack.back()).Begin] != Want)
       return {Q, Stack.back(), false};
+    Matched[Stack.back()] = Q;
     Stack.pop_back();
     if (Stack.empty())
       return {Q, P, true};

@@ -116,6 +116,12 @@ protected:
   llvm::StringRef Text;
   llvm::ArrayRef<Token> Tokens;
   std::vector<unsigned> Sig; ///< the significant tokens' indices
+  /// Matched[Q]: the closer close() found for the opener at Q, once found
+  /// (NoMatch before). The brackets between are balanced, so a later scan
+  /// steps over them at once: without this, a guard in 10,000 nested
+  /// parentheses was 10,000 scans of the rest of it (3.3 s of CPU).
+  static constexpr unsigned NoMatch = ~0u;
+  mutable std::vector<unsigned> Matched;
 };
 
 /// What a construct's lowering needs besides the tokens: its reports and
