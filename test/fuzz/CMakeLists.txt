@@ -40,9 +40,11 @@ while(_oce_fuzz_targets)
                    -DSECONDS=${OCE_FUZZ_SECONDS}
                    -DSEED=${OCE_FUZZ_SEED} -DRUNS=${runs}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/RunFuzzer.cmake)
+  # A fixed number of inputs: the run's result does not depend on the load,
+  # so it runs beside other tests (the timeout allows for three times slower).
   math(EXPR _timeout "${OCE_FUZZ_SECONDS} * 3 + 120")
   set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz"
-                       TIMEOUT ${_timeout} RUN_SERIAL TRUE)
+                       TIMEOUT ${_timeout})
 
   # The inputs that once crashed the target or broke one of its properties,
   # each run once.
