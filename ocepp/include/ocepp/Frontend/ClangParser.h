@@ -57,8 +57,8 @@ struct ParseOptions {
   /// again in one process (the end-to-end fuzz target) must free. Built with
   /// ASan, ocepp frees too: LeakSanitizer then sees everything ocepp
   /// allocated freed (nothing hides behind the AST Clang left alive) and
-  /// need not scan the AST's half gigabyte of live heap at exit (3 to 5 s
-  /// of a 10 s run on a sample).
+  /// need not scan the AST's half gigabyte of live heap at exit (the rocket
+  /// sample: 11 to 16 s sanitized before, 10.5 s now).
   bool FreeMemory = BuiltWithAddressSanitizer;
 };
 
