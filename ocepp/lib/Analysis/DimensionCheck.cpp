@@ -33,8 +33,10 @@
 #include "llvm/ADT/DenseSet.h"
 #include "llvm/ADT/StringSwitch.h"
 
+#include <cassert>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 using namespace clang;
 
@@ -305,11 +307,27 @@ private:
       return {};
     auto It = Memo.find(E);
     if (It != Memo.end())
-      return It->second;
+      return Results[It->second];
     DimInfo R =
         E->isTypeDependent() || E->isValueDependent() ? DimInfo() : compute(E);
-    Memo[E] = R;
+    remember(E, R);
     return R;
+  }
+
+  /// Memo[E] = R, R interned: a translation unit's expressions share a
+  /// handful of results (a sample's: 363 known among 397,000), and a DimInfo
+  /// holds seven rational powers (144 bytes), so a map of DimInfos took
+  /// 160 MB and a sixth of ocepp's run growing it.
+  void remember(const Expr *E, const DimInfo &R) {
+    unsigned Index;
+    if (!R.Record && !R.Alias && R.D == Dimension()) {
+      Index = R.K; // one of the four plain results seeded in Results
+      assert(Results[Index].K == R.K && "Results seeded out of Kind order");
+    } else {
+      Index = Results.size();
+      Results.push_back(R);
+    }
+    Memo[E] = Index;
   }
 
   DimInfo compute(const Expr *E) {
@@ -690,7 +708,7 @@ private:
     noteDeclared(Target);
     // The conversions around it say no more.
     for (const Expr *W : Wrappers)
-      Memo[W] = DimInfo::poisoned();
+      remember(W, DimInfo::poisoned());
     return false;
   }
 
@@ -1134,7 +1152,13 @@ private:
   bool Strict;
   IdentifierInfo *AliasName;
   std::vector<const FunctionDecl *> Functions;
-  llvm::DenseMap<const Expr *, DimInfo> Memo;
+  /// Each expression's result, an index into Results.
+  llvm::DenseMap<const Expr *, unsigned> Memo;
+  /// Results[K] for each Kind K is that kind's plain result (no dimension,
+  /// record or alias); the rest are appended by remember().
+  std::vector<DimInfo> Results = {DimInfo(), DimInfo::literal(),
+                                  DimInfo::known(Dimension()),
+                                  DimInfo::poisoned()};
   llvm::DenseMap<const CXXRecordDecl *, std::optional<Declared>> Records;
   llvm::DenseMap<const ValueDecl *, DimInfo> Inferred;
   llvm::DenseMap<const FunctionDecl *, DimInfo> Deduced;
