@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 namespace oce {
 
@@ -162,10 +163,25 @@ double LinPath::length(double T) const {
 // BezPath
 //===----------------------------------------------------------------------===//
 
+// A cubic (four knots or more) has its degree in its type, so evaluating it
+// allocates nothing: with the degree a run-time value, every position or
+// derivative built its basis in heap arrays, which was a third of a run that
+// asks at every step (the airplane sample's arc length, 31% in malloc/free).
+// Fewer knots give a lower degree, kept run-time.
 struct BezPath::Spline {
-  Eigen::Spline3d Curve;
+  std::variant<Eigen::Spline<double, 3, 3>, Eigen::Spline3d> Curve;
   double Scale; ///< du/dt
 };
+
+namespace {
+
+template <typename Curve>
+Curve interpolate(const Eigen::Matrix3Xd &P, Eigen::DenseIndex Degree,
+                  const Eigen::RowVectorXd &U) {
+  return Eigen::SplineFitting<Curve>::Interpolate(P, Degree, U);
+}
+
+} // namespace
 
 BezPath::BezPath(std::vector<Vector3> Points, std::vector<double> Times)
     : GenericPath(Times.size() >= 2 ? Times.front() : 0.0,
@@ -178,10 +194,12 @@ BezPath::BezPath(std::vector<Vector3> Points, std::vector<double> Times)
     P.col(I) = Points[static_cast<size_t>(I)].eigen();
     U(I) = (Times[static_cast<size_t>(I)] - T0) / (T1 - T0);
   }
-  Eigen::DenseIndex Degree = std::min<Eigen::DenseIndex>(3, N - 1);
-  S = std::make_unique<Spline>(
-      Spline{Eigen::SplineFitting<Eigen::Spline3d>::Interpolate(P, Degree, U),
-             1.0 / (T1 - T0)});
+  S = std::make_unique<Spline>(Spline{
+      N >= 4
+          ? decltype(Spline::Curve)(
+                interpolate<Eigen::Spline<double, 3, 3>>(P, 3, U))
+          : decltype(Spline::Curve)(interpolate<Eigen::Spline3d>(P, N - 1, U)),
+      1.0 / (T1 - T0)});
 }
 
 BezPath::BezPath(std::vector<Vector3> Points)
@@ -195,7 +213,8 @@ BezPath::BezPath(const BezPath &O)
 Vector3 BezPath::position(double T) const {
   checkTime(T);
   double U = std::clamp((T - T0) * S->Scale, 0.0, 1.0);
-  return Vector3(Eigen::Vector3d(S->Curve(U)));
+  return std::visit(
+      [U](const auto &C) { return Vector3(Eigen::Vector3d(C(U))); }, S->Curve);
 }
 
 Vector3 BezPath::derivative(double T, int K) const {
@@ -204,7 +223,15 @@ Vector3 BezPath::derivative(double T, int K) const {
     throw Error("BezPath: derivatives of order 1 to 3, not " +
                 std::to_string(K));
   double U = std::clamp((T - T0) * S->Scale, 0.0, 1.0);
-  Eigen::Vector3d D = S->Curve.derivatives(U, K).col(K);
+  // At most third derivatives: a result of fixed largest size. Eigen gives
+  // none beyond the degree (a line through two points): those are zero.
+  Eigen::Vector3d D = std::visit(
+      [U, K](const auto &C) -> Eigen::Vector3d {
+        const auto All = C.template derivatives<3>(U, K);
+        return K < All.cols() ? Eigen::Vector3d(All.col(K))
+                              : Eigen::Vector3d::Zero();
+      },
+      S->Curve);
   return Vector3(Eigen::Vector3d(D * std::pow(S->Scale, K)));
 }
 

@@ -7,7 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unsupported/Eigen/Splines>
+
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace {
 
@@ -83,6 +87,55 @@ TEST(BezPath, ReParmArcLengthHasUnitSpeed) {
   }
   EXPECT_LT(distance(S.position(0), P.position(0)), 1e-12);
   EXPECT_LT(distance(S.position(S.endTime()), P.position(4.0)), 1e-9);
+}
+
+/// Eigen's interpolating spline of degree min(3, N - 1) through \p Points
+/// at \p Times, its degree a run-time value, as BezPath once built it.
+Eigen::Spline3d referenceSpline(const std::vector<Vector3> &Points,
+                                const std::vector<double> &Times) {
+  std::vector<double> Coordinates, Us;
+  for (size_t I = 0; I < Points.size(); ++I) {
+    for (int C = 0; C < 3; ++C)
+      Coordinates.push_back(Points[I].eigen()(C));
+    Us.push_back((Times[I] - Times.front()) / (Times.back() - Times.front()));
+  }
+  const auto N = static_cast<Eigen::Index>(Us.size());
+  return Eigen::SplineFitting<Eigen::Spline3d>::Interpolate(
+      Eigen::Map<const Eigen::Matrix3Xd>(Coordinates.data(), 3, N),
+      std::min<Eigen::Index>(3, N - 1),
+      Eigen::Map<const Eigen::RowVectorXd>(Us.data(), N));
+}
+
+TEST(BezPath, EveryDegreeIsEigensInterpolatingSpline) {
+  // Cubics (4 points or more) have their degree in their type; fewer points
+  // give degree 1 or 2. Each is the same curve as Eigen's spline of
+  // run-time degree, position and derivatives 1 to 3 (zero beyond the
+  // degree, where Eigen returns none).
+  const std::vector<Vector3> All = {Vector3(0, 0, 0),  Vector3(1, 2, 0),
+                                    Vector3(3, 3, 1),  Vector3(6, 1, 2),
+                                    Vector3(7, -2, 2), Vector3(9, 0, -1)};
+  const std::vector<double> AllTimes = {0.0, 0.5, 2.0, 2.5, 4.0, 4.5};
+  for (size_t N = 2; N <= All.size(); ++N) {
+    std::vector<Vector3> Points(All.begin(), All.begin() + N);
+    std::vector<double> Times(AllTimes.begin(), AllTimes.begin() + N);
+    BezPath P(Points, Times);
+    Eigen::Spline3d Ref = referenceSpline(Points, Times);
+    const double T0 = Times.front(), Span = Times.back() - T0;
+    for (int I = 0; I <= 40; ++I) {
+      const double T = T0 + Span * I / 40.0, U = (T - T0) / Span;
+      const Eigen::Array3Xd D = Ref.derivatives(U, 3);
+      EXPECT_LT((P.position(T).eigen() - D.col(0).matrix()).norm(), 1e-12)
+          << N << " points, t = " << T;
+      for (int K = 1; K <= 3; ++K) {
+        const Eigen::Vector3d Expected =
+            K < D.cols() ? Eigen::Vector3d(D.col(K) / std::pow(Span, K))
+                         : Eigen::Vector3d::Zero();
+        EXPECT_LT((P.derivative(T, K).eigen() - Expected).norm(),
+                  1e-12 * (1 + Expected.norm()))
+            << N << " points, order " << K << ", t = " << T;
+      }
+    }
+  }
 }
 
 TEST(Paths, BadInputIsAnError) {
