@@ -10,7 +10,12 @@
 # see test/CMakeLists.txt.
 #
 # -fno-sanitize-recover=all: the first finding aborts the test, so none goes
-# unnoticed in a passing run. ocepp is compiled with -fno-rtti (as LLVM is);
+# unnoticed in a passing run. -fno-sanitize=object-size: UBSan's check of
+# accesses against __builtin_object_size finds nothing ASan's redzones
+# around every heap, stack and global object do not (it sees whole objects
+# too), and it was the costliest check to compile: clang -O1 CPU per file
+# 49 -> 36 s (LinearSystem.cpp), 30 -> 21 s (InverseDynamics.cpp),
+# 25 -> 21 s (GeneralizedFrameTest.cpp). ocepp is compiled with -fno-rtti (as LLVM is);
 # Clang drops the vptr check, which needs RTTI, for those files on its own.
 
 include_guard(GLOBAL)
@@ -24,7 +29,8 @@ if(OCE_SANITIZE)
                         "and clang++-16); this build uses ${CMAKE_CXX_COMPILER_ID}.")
   endif()
   set(OCE_SANITIZE_FLAGS
-      -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+      -fsanitize=address,undefined -fno-sanitize=object-size -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
   add_compile_options(${OCE_SANITIZE_FLAGS})
   add_link_options(${OCE_SANITIZE_FLAGS})
   message(STATUS "OCE: ASan+UBSan on (${OCE_SANITIZE_FLAGS})")

@@ -56,6 +56,9 @@ namespace {
 
 // On x86-64 the kernels are also compiled for AVX2 (four lanes of doubles
 // instead of SSE2's two), chosen at load time where the processor has it.
+// Left out of GCC builds with -fsanitize=address (never tried with the
+// clones). Clang defines no __SANITIZE_ADDRESS__, so the sanitized build
+// (clang-16) has them, and its whole test suite passes with them.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
 #define OCE_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
