@@ -87,6 +87,11 @@ if(benchmark_FOUND)
   add_executable(oce_linear_solve_bench numerics/LinearSolveBench.cpp)
   target_link_libraries(oce_linear_solve_bench PRIVATE OCE::runtime benchmark::benchmark)
 endif()
+# Paths: BezPath's evaluations and its arc-length re-parametrization.
+if(benchmark_FOUND)
+  add_executable(oce_path_bench structuring/PathBench.cpp)
+  target_link_libraries(oce_path_bench PRIVATE OCE::runtime benchmark::benchmark)
+endif()
 # GenericOde against CVODE called directly (same problem, same settings).
 if(benchmark_FOUND)
   add_executable(oce_ode_bench numerics/OdeBench.cpp)
