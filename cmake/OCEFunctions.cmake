@@ -38,7 +38,9 @@ function(oce_lower_source out_var target source)
   # Make does not create an output's folder; ocepp writes its files there.
   file(MAKE_DIRECTORY "${outdir}")
 
-  set(incs "$<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>")
+  # Once each: every imported target that ocepp's users link brings its own
+  # copy of /usr/include, fifteen of them for a sample.
+  set(incs "$<REMOVE_DUPLICATES:$<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>>")
   set(defs "$<TARGET_PROPERTY:${target},COMPILE_DEFINITIONS>")
   set(std "$<TARGET_PROPERTY:${target},CXX_STANDARD>")
   add_custom_command(
@@ -106,7 +108,7 @@ function(oce_add_header_library name)
   target_link_libraries(${name} INTERFACE OCE::runtime)
   # ocepp sees what the library's users will: its own headers (so one may
   # include another, generated before it) and those of what it links.
-  set(incs "$<TARGET_PROPERTY:${name},INTERFACE_INCLUDE_DIRECTORIES>")
+  set(incs "$<REMOVE_DUPLICATES:$<TARGET_PROPERTY:${name},INTERFACE_INCLUDE_DIRECTORIES>>")
   set(headers "")
   foreach(source IN LISTS ARG_UNPARSED_ARGUMENTS)
     get_filename_component(abs "${source}" ABSOLUTE)
