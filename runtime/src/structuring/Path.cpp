@@ -173,16 +173,6 @@ struct BezPath::Spline {
   double Scale; ///< du/dt
 };
 
-namespace {
-
-template <typename Curve>
-Curve interpolate(const Eigen::Matrix3Xd &P, Eigen::DenseIndex Degree,
-                  const Eigen::RowVectorXd &U) {
-  return Eigen::SplineFitting<Curve>::Interpolate(P, Degree, U);
-}
-
-} // namespace
-
 BezPath::BezPath(std::vector<Vector3> Points, std::vector<double> Times)
     : GenericPath(Times.size() >= 2 ? Times.front() : 0.0,
                   Times.size() >= 2 ? Times.back() : 1.0) {
@@ -194,12 +184,13 @@ BezPath::BezPath(std::vector<Vector3> Points, std::vector<double> Times)
     P.col(I) = Points[static_cast<size_t>(I)].eigen();
     U(I) = (Times[static_cast<size_t>(I)] - T0) / (T1 - T0);
   }
-  S = std::make_unique<Spline>(Spline{
-      N >= 4
-          ? decltype(Spline::Curve)(
-                interpolate<Eigen::Spline<double, 3, 3>>(P, 3, U))
-          : decltype(Spline::Curve)(interpolate<Eigen::Spline3d>(P, N - 1, U)),
-      1.0 / (T1 - T0)});
+  auto Curve = [&]() -> decltype(Spline::Curve) {
+    if (N >= 4)
+      return Eigen::SplineFitting<Eigen::Spline<double, 3, 3>>::Interpolate(
+          P, 3, U);
+    return Eigen::SplineFitting<Eigen::Spline3d>::Interpolate(P, N - 1, U);
+  };
+  S = std::make_unique<Spline>(Spline{Curve(), 1.0 / (T1 - T0)});
 }
 
 BezPath::BezPath(std::vector<Vector3> Points)
