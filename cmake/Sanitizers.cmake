@@ -15,8 +15,9 @@
 # around every heap, stack and global object do not (it sees whole objects
 # too), and it was the costliest check to compile: clang -O1 CPU per file
 # 49 -> 36 s (LinearSystem.cpp), 30 -> 21 s (InverseDynamics.cpp),
-# 25 -> 21 s (GeneralizedFrameTest.cpp). ocepp is compiled with -fno-rtti (as LLVM is);
-# Clang drops the vptr check, which needs RTTI, for those files on its own.
+# 25 -> 21 s (GeneralizedFrameTest.cpp). ocepp is compiled with -fno-rtti
+# (as LLVM is); Clang drops the vptr check, which needs RTTI, for those files
+# on its own.
 
 include_guard(GLOBAL)
 
