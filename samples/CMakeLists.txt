@@ -1,6 +1,40 @@
 # The thesis's examples as real programs, each built through ocepp with
 # oce_add_executable and run as a test that checks its numbers.
 
+# sample.<name>: runs the sample (with ARGS) and checks its output against its
+# expected.txt with FileCheck (cmake/RunAndCheck.cmake). With PICTURES the
+# same run records its pictures under build/pictures-test/<name> (glTF,
+# viewer page, POV-Ray scenes), which must be written, and the sample's checks
+# must still pass: one run of the sample for both, which matters most in the
+# sanitized build. A sample whose output changes when it records (the
+# flagship prints its table only when it does not) says RECORD_APART: the
+# recording is then a test of its own, pictures.record.<name>. Either way the
+# sample gets its pictures-<name> target (below).
+function(oce_sample_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "PICTURES;RECORD_APART" "" "ARGS")
+  set(pictures ${PROJECT_BINARY_DIR}/pictures-test/${name})
+  set(check ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}> "-DARGS=${arg_ARGS}"
+            -DFILECHECK=${OCE_FILECHECK}
+            -DCHECKS=${CMAKE_CURRENT_SOURCE_DIR}/expected.txt
+            -P ${PROJECT_SOURCE_DIR}/cmake/RunAndCheck.cmake)
+  if(arg_PICTURES)
+    add_test(NAME sample.${name} COMMAND ${check} -DPICTURES=${pictures})
+    set_tests_properties(sample.${name} PROPERTIES LABELS "sample;pictures")
+  else()
+    add_test(NAME sample.${name} COMMAND ${check})
+    set_tests_properties(sample.${name} PROPERTIES LABELS sample)
+  endif()
+  if(arg_RECORD_APART)
+    add_test(NAME pictures.record.${name}
+             COMMAND sh -c "rm -rf '${pictures}' && \"$0\" \"$@\" --pictures='${pictures}' && test -s '${pictures}/${name}.gltf' && test -s '${pictures}/${name}.html' && test -s '${pictures}/pov/${name}_0000.pov'"
+                     $<TARGET_FILE:${name}> ${arg_ARGS})
+    set_tests_properties(pictures.record.${name} PROPERTIES LABELS pictures)
+  endif()
+  if(arg_PICTURES OR arg_RECORD_APART)
+    oce_sample_pictures(${name} ARGS ${arg_ARGS})
+  endif()
+endfunction()
+
 # Pictures of a sample, by one command: `cmake --build build --target
 # pictures-<sample>` (or `pictures` for every sample that has them) runs it
 # with --pictures, traces its frames with POV-Ray and makes a video with
@@ -17,18 +51,10 @@ function(oce_sample_pictures name)
             -DPOVRAY=${OCE_POVRAY_PROGRAM} -DFFMPEG=${OCE_FFMPEG_PROGRAM}
             -P ${PROJECT_SOURCE_DIR}/cmake/RenderPictures.cmake
     DEPENDS ${name}
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     USES_TERMINAL
     COMMENT "Pictures of ${name}: POV-Ray frames, a video and a still")
   add_dependencies(pictures pictures-${name})
-  # CI: the sample records its pictures (glTF, viewer page, POV-Ray scenes)
-  # and still passes its own checks.
-  set(out ${PROJECT_BINARY_DIR}/pictures-test/${name})
-  add_test(NAME pictures.record.${name}
-           COMMAND sh -c "rm -rf '${out}' && \"$0\" \"$@\" --pictures='${out}' && test -s '${out}/${name}.gltf' && test -s '${out}/${name}.html' && test -s '${out}/pov/${name}_0000.pov'"
-                   $<TARGET_FILE:${name}> ${arg_ARGS}
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name})
-  set_tests_properties(pictures.record.${name} PROPERTIES LABELS pictures)
 endfunction()
 
 add_subdirectory(ball_off_table)
@@ -45,21 +71,6 @@ add_subdirectory(brachistochrone)
 add_subdirectory(obstacle_course)
 add_subdirectory(editor_layout)
 add_subdirectory(airplane)
-
-oce_sample_pictures(ball_off_table)
-oce_sample_pictures(three_inclines)
-oce_sample_pictures(robot_workcell)
-oce_sample_pictures(rube_goldberg)
-oce_sample_pictures(rocket)
-oce_sample_pictures(ik_robot3)
-oce_sample_pictures(double_pendulum)
-oce_sample_pictures(brachistochrone)
-oce_sample_pictures(obstacle_course)
-oce_sample_pictures(editor_layout)
-oce_sample_pictures(airplane)
-oce_sample_pictures(rigid_assembly)
-oce_sample_pictures(flexible_cubes)
-oce_sample_pictures(pendulum_flexible)
 
 # The flagship sample, for the README's first command: build and run it,
 # showing its output.
