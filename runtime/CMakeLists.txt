@@ -68,6 +68,8 @@ target_include_directories(oce_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Headers private to the sources ("core/Describe.h").
+target_include_directories(oce_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(oce_runtime PUBLIC
   Eigen3::Eigen
   Ceres::ceres
@@ -98,3 +100,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(src/mathspec/SpringLanes.cpp
     PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
 endif()
+# The sources are compiled in four batches of up to 14 (CMake's unity build):
+# each batch parses Eigen's, Ceres' and SUNDIALS' headers and instantiates
+# their templates once, not once per file. Measured, CPU summed over the
+# library: g++ -O2 -g1 209 s -> 140 s; clang -O1 with ASan+UBSan 267 s ->
+# 199 s. The sources' file-local names must then differ (shared ones live in
+# src/core/Describe.h). OCE_UNITY_BUILD=OFF compiles each source on its own,
+# which checks that each includes what it uses.
+option(OCE_UNITY_BUILD "Compile the runtime's sources in batches (unity build)" ON)
+set_target_properties(oce_runtime PROPERTIES UNITY_BUILD ${OCE_UNITY_BUILD}
+                                             UNITY_BUILD_BATCH_SIZE 14)

@@ -2,6 +2,8 @@
 
 #include "oce/approaches/InverseKinematics.h"
 
+#include "core/Describe.h"
+
 #include "oce/generic/Optimize.h"
 
 #include <cmath>
@@ -11,12 +13,7 @@ namespace oce {
 
 namespace {
 
-std::string str(const Vector3 &V) {
-  std::ostringstream S;
-  S.precision(6);
-  S << "(" << V.x() << ", " << V.y() << ", " << V.z() << ")";
-  return S.str();
-}
+using detail::str;
 
 } // namespace
 

@@ -1,6 +1,8 @@
 //===- Robot3.cpp - The three-joint arm's closed-form inverse kinematics --===//
 
 #include "oce/approaches/Robot3.h"
+
+#include "core/Describe.h"
 #include "oce/render/Canvas.h"
 
 #include "oce/core/StateArchive.h"
@@ -14,19 +16,12 @@ namespace oce {
 
 namespace {
 
-constexpr double Pi = 3.14159265358979323846;
-
-std::string str(const Vector3 &V) {
-  std::ostringstream S;
-  S.precision(6);
-  S << "(" << V.x() << ", " << V.y() << ", " << V.z() << ")";
-  return S.str();
-}
+using detail::str;
 
 /// An angle in (-pi, pi].
 double wrap(double A) {
-  A = std::remainder(A, 2.0 * Pi);
-  return A <= -Pi ? A + 2.0 * Pi : A;
+  A = std::remainder(A, 2.0 * M_PI);
+  return A <= -M_PI ? A + 2.0 * M_PI : A;
 }
 
 double angularDistance(const Eigen::Vector3d &A, const Eigen::Vector3d &B) {
@@ -114,13 +109,14 @@ Vector3 IK_robot3::tool(const Eigen::Vector3d &A, double T) const {
 bool IK_robot3::intoLimits(Eigen::Vector3d &A,
                            const Eigen::Vector3d &Near) const {
   for (int I = 0; I < 3; ++I) {
-    if (Upper[I] - Lower[I] >= 2.0 * Pi && Lower[I] <= -Pi && Upper[I] >= Pi)
+    if (Upper[I] - Lower[I] >= 2.0 * M_PI && Lower[I] <= -M_PI &&
+        Upper[I] >= M_PI)
       continue; // no limit: the angle in (-pi, pi]
     // The representative A + 2 pi k inside [Lower, Upper] nearest Near.
     bool Found = false;
     double Best = 0.0;
     for (int K = -3; K <= 3; ++K) {
-      const double V = A[I] + 2.0 * Pi * K;
+      const double V = A[I] + 2.0 * M_PI * K;
       if (V < Lower[I] - 1e-12 || V > Upper[I] + 1e-12)
         continue;
       if (!Found || std::fabs(V - Near[I]) < std::fabs(Best - Near[I]))
@@ -171,7 +167,7 @@ std::vector<Robot3Solution> IK_robot3::solutions(const Vector3 &Target,
       const double Theta2 =
           std::atan2(H, R) -
           std::atan2(L3 * std::sin(Theta3), L2 + L3 * std::cos(Theta3));
-      Eigen::Vector3d A(wrap(Front ? Phi : Phi + Pi), wrap(Theta2),
+      Eigen::Vector3d A(wrap(Front ? Phi : Phi + M_PI), wrap(Theta2),
                         wrap(Theta3));
       if (!intoLimits(A, Theta))
         continue;

@@ -135,7 +135,8 @@ int roots(realtype T, N_Vector Y, N_Vector Yp, realtype *G, void *Data) {
   });
 }
 
-void handler(int, const char *, const char *Function, char *Msg, void *Data) {
+void keepDaeErrorMessage(int, const char *, const char *Function, char *Msg,
+                         void *Data) {
   auto *P = static_cast<GenericDae::Impl *>(Data);
   P->LastMessage = std::string(Function) + ": " + Msg;
 }
@@ -366,7 +367,7 @@ void GenericDae::start(const Eigen::VectorXd &Y0, const Eigen::VectorXd &Yp0) {
   if (!P->Mem)
     throw DaeError("GenericDae: IDA could not be created");
   int Flag = 0;
-  Flag |= IDASetErrHandlerFn(P->Mem, handler, P.get());
+  Flag |= IDASetErrHandlerFn(P->Mem, keepDaeErrorMessage, P.get());
   Flag |= IDAInit(P->Mem, residual, CurrentT, P->Y, P->Yp);
   Flag |= IDASetUserData(P->Mem, P.get());
   Flag |= IDASVtolerances(P->Mem, RTol, P->ATol);

@@ -2,6 +2,8 @@
 
 #include "oce/generic/LinearSystem.h"
 
+#include "core/Describe.h"
+
 #include "oce/numerical/Lapack.h"
 #include "oce/structuring/BandMatrix.h"
 #include "oce/structuring/Matrix.h"
@@ -26,9 +28,7 @@ namespace {
 constexpr double Eps = std::numeric_limits<double>::epsilon();
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string shape(Eigen::Index Rows, Eigen::Index Cols) {
-  return std::to_string(Rows) + "x" + std::to_string(Cols);
-}
+using detail::shape;
 
 void checkSizes(Eigen::Index Rows, Eigen::Index Cols, const Eigen::VectorXd &b,
                 LinearMethod M, bool NeedsSquare) {

@@ -154,7 +154,8 @@ int precSolve(realtype X, N_Vector Y, N_Vector, N_Vector R, N_Vector Z,
   return view(Z).allFinite() ? 0 : 1; // 1: recoverable, CVODE retries
 }
 
-void handler(int, const char *, const char *Function, char *Msg, void *Data) {
+void keepOdeErrorMessage(int, const char *, const char *Function, char *Msg,
+                         void *Data) {
   auto *P = static_cast<GenericOde::Impl *>(Data);
   P->LastMessage = std::string(Function) + ": " + Msg;
 }
@@ -310,7 +311,7 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
     P->Mem = CVodeCreate(isBdf(Active) ? CV_BDF : CV_ADAMS, P->Ctx);
     Flag |= CVodeInit(P->Mem, rhs, CurrentX, P->Y);
     Flag |= CVodeSetUserData(P->Mem, P.get());
-    Flag |= CVodeSetErrHandlerFn(P->Mem, handler, P.get());
+    Flag |= CVodeSetErrHandlerFn(P->Mem, keepOdeErrorMessage, P.get());
     Flag |= CVodeSVtolerances(P->Mem, RTol, P->ATol);
     Flag |= CVodeSetMaxNumSteps(P->Mem, MaxSteps);
     if (MaxOrder > 0) // CVODE keeps its own limit if this one is higher
@@ -341,7 +342,7 @@ void GenericOde::start(const Eigen::VectorXd &Y0) {
   } else {
     P->Mem = ERKStepCreate(rhs, CurrentX, P->Y, P->Ctx);
     Flag |= ERKStepSetUserData(P->Mem, P.get());
-    Flag |= ERKStepSetErrHandlerFn(P->Mem, handler, P.get());
+    Flag |= ERKStepSetErrHandlerFn(P->Mem, keepOdeErrorMessage, P.get());
     Flag |= ERKStepSetMaxNumSteps(P->Mem, MaxSteps);
     if (Active == OdeMethod::RungeKutta5) {
       Flag |= ERKStepSVtolerances(P->Mem, RTol, P->ATol);

@@ -9,6 +9,8 @@
 
 #include "oce/structuring/BandMatrix.h"
 
+#include "core/Describe.h"
+
 #include "oce/core/Error.h"
 #include "oce/numerical/Lapack.h"
 
@@ -23,9 +25,7 @@ namespace oce {
 
 namespace {
 
-std::string shape(Eigen::Index Rows, Eigen::Index Cols) {
-  return std::to_string(Rows) + "x" + std::to_string(Cols);
-}
+using detail::shape;
 
 /// The largest bandwidths a Rows x Cols matrix can have.
 Eigen::Index clampLower(Eigen::Index Lower, Eigen::Index Rows) {

@@ -2,6 +2,8 @@
 
 #include "oce/structuring/Matrix.h"
 
+#include "core/Describe.h"
+
 #include "oce/core/Error.h"
 #include "oce/structuring/BandMatrix.h"
 #include "oce/structuring/TriangularMatrix.h"
@@ -18,9 +20,7 @@ namespace oce {
 
 namespace {
 
-std::string shape(Eigen::Index Rows, Eigen::Index Cols) {
-  return std::to_string(Rows) + "x" + std::to_string(Cols);
-}
+using detail::shape;
 
 void checkSquareFinite(const Eigen::MatrixXd &A, const char *Who) {
   if (A.rows() != A.cols())

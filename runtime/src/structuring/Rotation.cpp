@@ -11,8 +11,6 @@ namespace oce {
 
 namespace {
 constexpr double Tolerance = 1e-9;
-constexpr double Pi = 3.14159265358979323846;
-
 /// The quaternion with w >= 0 (q and -q are the same rotation).
 Eigen::Quaterniond canonical(Eigen::Quaterniond Q) {
   if (Q.w() < 0)
@@ -86,7 +84,7 @@ RollPitchYaw Rotation::rollPitchYaw() const {
   if (std::abs(S) > 1.0 - 1e-12) {
     // Gimbal lock: only roll - yaw (or roll + yaw) is determined.
     A.Roll = 0;
-    A.Pitch = S > 0 ? Pi / 2 : -Pi / 2;
+    A.Pitch = S > 0 ? M_PI / 2 : -M_PI / 2;
     A.Yaw = std::atan2(-R(0, 1), R(1, 1));
     return A;
   }

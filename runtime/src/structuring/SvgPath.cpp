@@ -63,8 +63,6 @@ double BezierSplinePath::length(double T) const {
 
 namespace {
 
-constexpr double Pi = 3.14159265358979323846;
-
 class SvgParser {
 public:
   explicit SvgParser(const std::string &D) : D(D) {}
@@ -183,7 +181,7 @@ private:
       lineTo(End);
       return;
     }
-    const double Phi = PhiDegrees * Pi / 180.0;
+    const double Phi = PhiDegrees * M_PI / 180.0;
     const double CosPhi = std::cos(Phi), SinPhi = std::sin(Phi);
     // F.6.5 step 1: the midpoint difference in the ellipse's axes.
     const double Dx = (Cur.x() - End.x()) / 2, Dy = (Cur.y() - End.y()) / 2;
@@ -214,14 +212,14 @@ private:
     const double Theta1 = std::atan2(Uy, Ux);
     double Delta = std::atan2(Ux * Vy - Uy * Vx, Ux * Vx + Uy * Vy);
     if (!Sweep && Delta > 0)
-      Delta -= 2 * Pi;
+      Delta -= 2 * M_PI;
     else if (Sweep && Delta < 0)
-      Delta += 2 * Pi;
+      Delta += 2 * M_PI;
     // Cubics of at most 90 degrees: the unit circle's arc of angle h has
     // controls at distance k = 4/3 tan(h/4) along the end tangents; the
     // ellipse is its affine image, and so are the controls.
     const int N = std::max(
-        1, static_cast<int>(std::ceil(std::abs(Delta) / (Pi / 2) - 1e-12)));
+        1, static_cast<int>(std::ceil(std::abs(Delta) / (M_PI / 2) - 1e-12)));
     const double H = Delta / N, K = 4.0 / 3.0 * std::tan(H / 4);
     auto Map = [&](double UnitX, double UnitY) {
       double Ex = Rx * UnitX, Ey = Ry * UnitY;

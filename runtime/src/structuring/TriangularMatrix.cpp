@@ -2,6 +2,8 @@
 
 #include "oce/structuring/TriangularMatrix.h"
 
+#include "core/Describe.h"
+
 #include "oce/core/Error.h"
 #include "oce/numerical/Lapack.h"
 
@@ -13,9 +15,7 @@
 namespace oce {
 
 namespace {
-std::string shape(Eigen::Index Rows, Eigen::Index Cols) {
-  return std::to_string(Rows) + "x" + std::to_string(Cols);
-}
+using detail::shape;
 } // namespace
 
 const char *triangleName(Triangle T) {

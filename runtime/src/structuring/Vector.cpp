@@ -8,6 +8,8 @@
 
 #include "oce/structuring/Vector.h"
 
+#include "core/Describe.h"
+
 #include "oce/core/Error.h"
 #include "oce/structuring/ExpressionCheck.h"
 
@@ -16,9 +18,7 @@
 namespace oce {
 
 namespace {
-std::string shape(Eigen::Index Rows, Eigen::Index Cols) {
-  return std::to_string(Rows) + "x" + std::to_string(Cols);
-}
+using detail::shape;
 } // namespace
 
 namespace detail {
