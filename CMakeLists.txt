@@ -14,8 +14,12 @@ endif()
 
 find_program(OCE_CCACHE ccache)
 if(OCE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_C_COMPILER_LAUNCHER ${OCE_CCACHE})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${OCE_CCACHE})
+  # The sloppiness ccache needs to cache the sources that use a precompiled
+  # header (the runtime's unit tests), as its manual says.
+  set(_oce_ccache ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros
+                  ${OCE_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_oce_ccache})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_oce_ccache})
 endif()
 
 option(OCE_BUILD_TESTS "Build the unit and lit tests" ON)

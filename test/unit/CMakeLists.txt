@@ -47,6 +47,11 @@ target_compile_definitions(oce_runtime_tests PRIVATE
 # NVectorKernelsTest checks a header private to the runtime's sources.
 target_include_directories(oce_runtime_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/runtime/src/generic)
+# The headers nearly every test includes, parsed once for the 38 sources
+# (CPU summed over them: g++ 169 s -> 133 s, clang with ASan+UBSan 239 s ->
+# 189 s, each with the header's own compile).
+target_precompile_headers(oce_runtime_tests PRIVATE
+  <gtest/gtest.h> <Eigen/Dense> <cmath> <functional> <memory> <string> <vector>)
 gtest_discover_tests(oce_runtime_tests TEST_PREFIX "runtime.")
 
 # Expressions that must not allocate, counted by Eigen's EIGEN_RUNTIME_NO_MALLOC
