@@ -18,9 +18,9 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/lit/lit.site.cfg.py.tmp)
 add_test(NAME lit.ocepp
          COMMAND ${Python3_EXECUTABLE} ${OCE_LIT} -sv ${CMAKE_CURRENT_BINARY_DIR}/lit)
-# The longest test by far (sanitized, 8 minutes of the suite's 11): ctest
-# starts it first, so that on a fresh tree, with no timings recorded yet, the
-# other tests run beside it rather than after it.
+# The longest test by far (sanitized, 173 s of the suite's 271 s on
+# 2026-12-24): ctest starts it first, so that on a fresh tree, with no
+# timings recorded yet, the other tests run beside it rather than after it.
 set_tests_properties(lit.ocepp PROPERTIES LABELS "lit" COST 10000)
 
 add_subdirectory(pictures)

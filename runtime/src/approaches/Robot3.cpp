@@ -1,9 +1,9 @@
 //===- Robot3.cpp - The three-joint arm's closed-form inverse kinematics --===//
 
 #include "oce/approaches/Robot3.h"
+#include "oce/render/Canvas.h"
 
 #include "core/Describe.h"
-#include "oce/render/Canvas.h"
 
 #include "oce/core/StateArchive.h"
 
