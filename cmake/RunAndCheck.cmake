@@ -1,9 +1,9 @@
 # cmake -DPROGRAM=<exe> [-DARGS=<arguments>] [-DPICTURES=<dir>]
-#       -DFILECHECK=<FileCheck> -DCHECKS=<file> -P RunAndCheck.cmake
-# Runs PROGRAM (with ARGS), shows its output, and checks it with FileCheck
-# against CHECKS. With PICTURES, the same run also records its pictures
-# (--pictures=<dir>, emptied first), and its glTF, viewer page and first
-# POV-Ray scene must be written there.
+#       [-DFILECHECK=<FileCheck> -DCHECKS=<file>] -P RunAndCheck.cmake
+# Runs PROGRAM (with ARGS), which must exit with 0, shows its output, and
+# checks it with FileCheck against CHECKS when given. With PICTURES, the same
+# run also records its pictures (--pictures=<dir>, emptied first), and its
+# glTF, viewer page and first POV-Ray scene must be written there.
 get_filename_component(name ${PROGRAM} NAME)
 set(record)
 if(PICTURES)
@@ -15,11 +15,13 @@ message("${out}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${PROGRAM} exited with ${rc}")
 endif()
-set(log ${CMAKE_CURRENT_BINARY_DIR}/${name}.out)
-file(WRITE ${log} "${out}")
-execute_process(COMMAND ${FILECHECK} ${CHECKS} --input-file=${log} RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the output of ${name} does not match ${CHECKS}")
+if(CHECKS)
+  set(log ${CMAKE_CURRENT_BINARY_DIR}/${name}.out)
+  file(WRITE ${log} "${out}")
+  execute_process(COMMAND ${FILECHECK} ${CHECKS} --input-file=${log} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the output of ${name} does not match ${CHECKS}")
+  endif()
 endif()
 if(PICTURES)
   foreach(file ${name}.gltf ${name}.html pov/${name}_0000.pov)

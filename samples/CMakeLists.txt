@@ -13,21 +13,21 @@
 function(oce_sample_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "PICTURES;RECORD_APART" "" "ARGS")
   set(pictures ${PROJECT_BINARY_DIR}/pictures-test/${name})
-  set(check ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}> "-DARGS=${arg_ARGS}"
-            -DFILECHECK=${OCE_FILECHECK}
-            -DCHECKS=${CMAKE_CURRENT_SOURCE_DIR}/expected.txt
-            -P ${PROJECT_SOURCE_DIR}/cmake/RunAndCheck.cmake)
+  set(run ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}> "-DARGS=${arg_ARGS}")
+  set(script -P ${PROJECT_SOURCE_DIR}/cmake/RunAndCheck.cmake)
+  set(check -DFILECHECK=${OCE_FILECHECK}
+            -DCHECKS=${CMAKE_CURRENT_SOURCE_DIR}/expected.txt)
   if(arg_PICTURES)
-    add_test(NAME sample.${name} COMMAND ${check} -DPICTURES=${pictures})
+    add_test(NAME sample.${name}
+             COMMAND ${run} ${check} -DPICTURES=${pictures} ${script})
     set_tests_properties(sample.${name} PROPERTIES LABELS "sample;pictures")
   else()
-    add_test(NAME sample.${name} COMMAND ${check})
+    add_test(NAME sample.${name} COMMAND ${run} ${check} ${script})
     set_tests_properties(sample.${name} PROPERTIES LABELS sample)
   endif()
   if(arg_RECORD_APART)
     add_test(NAME pictures.record.${name}
-             COMMAND sh -c "rm -rf '${pictures}' && \"$0\" \"$@\" --pictures='${pictures}' && test -s '${pictures}/${name}.gltf' && test -s '${pictures}/${name}.html' && test -s '${pictures}/pov/${name}_0000.pov'"
-                     $<TARGET_FILE:${name}> ${arg_ARGS})
+             COMMAND ${run} -DPICTURES=${pictures} ${script})
     set_tests_properties(pictures.record.${name} PROPERTIES LABELS pictures)
   endif()
   if(arg_PICTURES OR arg_RECORD_APART)
